@@ -1,0 +1,45 @@
+# Entry points. Every target that needs tools first makes sure they are installed (deps).
+#   make deps       install missing Debian packages (environment/install.sh)
+#   make build      configure and build (Release) into build/
+#   make test       the fast tests (ctest label "fast"; what CI runs)
+#   make test-long  the slow statistical and stress tests (ctest label "slow")
+#   make bench      benchmarks -> results/timing/bench/*.tsv and a table on stdout
+#   make figures    the workflow: every figure (PROFILE=default|smoke|paper)
+#   make paper      the paper, paper/paper.pdf, from the workflow's figures and numbers
+#   make verify     rehash every intermediate against results/MANIFEST.sha256
+#   make clean      remove build/ (results/ stays: remove it by hand to start from nothing)
+SHELL := /bin/bash
+BUILD ?= build
+JOBS ?= 2
+PROFILE ?= default
+GRANPACK := $(BUILD)/bin/granpack
+
+.PHONY: deps build test test-long bench figures paper verify clean
+
+deps:
+	@environment/install.sh --check 2>/dev/null || environment/install.sh
+
+build: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake --build $(BUILD) -j $(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD) -L fast --output-on-failure -j $(JOBS)
+
+test-long: build
+	ctest --test-dir $(BUILD) -L slow --output-on-failure
+
+bench: build
+	tests/bench/run.sh $(GRANPACK)
+
+figures: build
+	snakemake figures --config profile=$(PROFILE)
+
+paper: build
+	$(MAKE) -C paper PROFILE=$(PROFILE)
+
+verify:
+	workflow/scripts/verify.sh
+
+clean:
+	rm -rf $(BUILD)

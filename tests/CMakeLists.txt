@@ -1,0 +1,27 @@
+# Unit tests (Catch2 v2) mirror src/: tests/<stage>/test_<stage>_<thing>.cpp. Test cases tagged [slow]
+# get the ctest label "slow" (make test-long); all others "fast" (make test, CI).
+include(Catch)
+file(GLOB_RECURSE GRANPACK_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+add_executable(granpack_tests main.cpp ${GRANPACK_TEST_SOURCES})
+target_link_libraries(granpack_tests PRIVATE granpack_lib Catch2::Catch2)
+target_compile_definitions(granpack_tests PRIVATE
+  GRANPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GRANPACK_BINARY="$<TARGET_FILE:granpack>")
+add_dependencies(granpack_tests granpack)
+catch_discover_tests(granpack_tests TEST_SPEC "~[slow]" TEST_PREFIX "unit/" PROPERTIES LABELS fast)
+catch_discover_tests(granpack_tests TEST_SPEC "[slow]" TEST_PREFIX "unit/" PROPERTIES LABELS slow)
+
+# Command-line tests: shell scripts that run the installed executable as a user would (bad input, exit codes,
+# determinism). tests/cli/<name>.sh (fast) and tests/cli/slow/<name>.sh (slow).
+file(GLOB GRANPACK_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${GRANPACK_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli/${name} COMMAND bash ${script} $<TARGET_FILE:granpack> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli/${name} PROPERTIES LABELS fast)
+endforeach()
+file(GLOB GRANPACK_CLI_SLOW_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/slow/*.sh)
+foreach(script ${GRANPACK_CLI_SLOW_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli-slow/${name} COMMAND bash ${script} $<TARGET_FILE:granpack> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli-slow/${name} PROPERTIES LABELS slow)
+endforeach()
