@@ -26,4 +26,5 @@ add_subdirectory(src)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(tests/bench)
 endif()
