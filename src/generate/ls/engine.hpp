@@ -1,0 +1,119 @@
+// The event-driven core of the Lubachevsky-Stillinger generator: N equal hard spheres of radius
+// r(t) = r0 + G t in the periodic unit cube, mass 1, flying freely between collisions.
+//
+// Event structure (that of the Skoge et al. 2006 code, whose event counts define the protocol's cycle):
+//  - one pending event per particle, in a calendar keyed by particle (event_calendar.hpp): a collision with a
+//    partner (mutual: the partner holds the same event), a transfer (crossing a cell face), or a check (re-predict);
+//  - predicting i scans the 27 cells around it; a candidate j is accepted only if the contact comes before j's
+//    own event, and then j's event is replaced ("stolen") and j's old partner gets a check at its old time;
+//  - after a collision both particles re-predict. The reference code re-predicts the partner through a check
+//    event at the same instant; here it is done at once (same result, no calendar round trip) but still counted
+//    as the check event it is in the reference, so that "20 N events per cycle" means the same time span.
+// Delayed updates: a particle's position is stored at its own last-event time and extrapolated when needed;
+// synchronize() brings everyone to the present and rebases the clock to zero (done every cycle, so times stay
+// O(cycle length) and keep their precision however long the run).
+//
+// Counted events (the reference's neventstot): collisions, the partner's check after each collision,
+// transfers, checks of orphaned partners; plus N checks after every synchronisation (the re-prediction).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "generate/ls/cell_list.hpp"
+#include "generate/ls/event_calendar.hpp"
+#include "geometry/vec3.hpp"
+
+namespace granpack::ls {
+
+struct alignas(64) Body {
+  double x[3];        // position at local time t (box units)
+  double t;           // local time of the last update
+  double v[3];        // velocity
+  double event_time;  // this particle's pending event (copy of the calendar's key, read by neighbours)
+};
+
+enum class EventKind : std::uint8_t { kNone, kCollision, kTransfer, kCheck };
+
+struct PendingEvent {
+  std::uint32_t partner;  // collision partner
+  EventKind kind;
+  std::uint8_t code;      // collision: partner's image (0..26); transfer: 2 axis + (1 if towards +)
+};
+
+struct EngineCounters {
+  std::uint64_t collisions = 0;
+  std::uint64_t transfers = 0;
+  std::uint64_t orphan_checks = 0;  // check events of particles whose partner was stolen
+  std::uint64_t resync_checks = 0;  // the N re-predictions after each synchronisation
+  std::uint64_t recoveries = 0;     // the collision law's round-off guard acted (see collision_law.hpp)
+  // As the reference counts them: each collision is followed by its partner's check event.
+  std::uint64_t events() const { return 2 * collisions + transfers + orphan_checks + resync_checks; }
+};
+
+// What one call of run() did.
+struct CycleReport {
+  double duration = 0;          // simulated time covered
+  double virial = 0;            // sum over collisions of u * |x| (box units^2 / time)
+  double approach = 0;          // sum over collisions of u (the kinetic energy grows by 2G (u + 2G) each)
+  std::uint64_t events = 0;     // counted as the reference counts them
+  std::uint64_t collisions = 0;
+  bool reached_horizon = false;
+  bool exhausted = false;       // no event will ever happen (all at rest, G = 0)
+};
+
+template <class Calendar>
+class Engine {
+ public:
+  // positions in [0, 1)^3 (box units), velocities, radius at time 0, growth rate G (radius per unit time),
+  // cells per side (each cell must stay wider than the largest diameter the run reaches).
+  Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius, double growth_rate,
+         int cells_per_side);
+
+  std::size_t size() const { return body_.size(); }
+  double now() const { return now_; }
+  double radius() const { return r0_ + growth_rate_ * now_; }
+  double growth_rate() const { return growth_rate_; }
+  int cells_per_side() const { return cells_.per_side(); }
+  const EngineCounters& counters() const { return counters_; }
+
+  // Processes events until `max_events` (counted as above) or until the next event is later than `horizon`
+  // (then the clock stops exactly at the horizon).
+  CycleReport run(std::uint64_t max_events, double horizon);
+
+  // Brings every particle to now(), rebases the clock to 0 (r0 becomes r(now), or exactly `radius` if given).
+  void synchronize();
+  void synchronize(double exact_radius);
+  // After synchronize(): multiply all velocities / change G, then predict_all() before run().
+  void scale_velocities(double factor);
+  void set_growth_rate(double g) { growth_rate_ = g; }
+  void predict_all();
+
+  double mean_square_speed() const;  // <v^2>
+  Vec3 momentum() const;
+  Vec3 position(std::size_t i) const;  // at now(), wrapped into [0, 1)
+  Vec3 velocity(std::size_t i) const { return {body_[i].v[0], body_[i].v[1], body_[i].v[2]}; }
+  std::uint32_t cell_of(std::size_t i) const { return cell_[i]; }
+  const CellList& cells() const { return cells_; }
+
+  // The smallest centre distance over all pairs and images at now() (box units), via the cell list.
+  double min_distance() const;
+
+ private:
+  void advance(std::uint32_t i);
+  void predict(std::uint32_t i);
+  void schedule(std::uint32_t i, double t, EventKind kind, std::uint32_t partner, std::uint8_t code);
+  void process_collision(std::uint32_t i, CycleReport& report);
+  void process_transfer(std::uint32_t i);
+
+  std::vector<Body> body_;
+  std::vector<PendingEvent> event_;
+  std::vector<std::uint32_t> cell_;                 // flat cell index
+  std::vector<std::array<std::int16_t, 3>> coord_;  // cell coordinates
+  CellList cells_;
+  Calendar calendar_;
+  double now_ = 0, r0_ = 0, growth_rate_ = 0;
+  EngineCounters counters_;
+};
+
+}  // namespace granpack::ls

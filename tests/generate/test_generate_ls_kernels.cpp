@@ -1,0 +1,140 @@
+// generate/ls kernels: the contact-time root and the collision law, each against its defining property.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "generate/ls/collision_law.hpp"
+#include "generate/ls/pair_prediction.hpp"
+#include "util/rng.hpp"
+
+using namespace granpack;
+using namespace granpack::ls;
+
+namespace {
+
+// f(tau) = |x + v tau|^2 - (sigma + rate tau)^2, evaluated directly.
+double gap_function(const double x[3], const double v[3], double sigma, double rate, double tau) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) s += (x[k] + v[k] * tau) * (x[k] + v[k] * tau);
+  return s - (sigma + rate * tau) * (sigma + rate * tau);
+}
+
+}  // namespace
+
+TEST_CASE("test_generate_ls_kernels contact time is the first closing root", "[generate][ls]") {
+  Rng rng(7);
+  int collisions = 0, misses = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    double x[3], v[3];
+    for (int k = 0; k < 3; ++k) {
+      x[k] = 2.0 * rng.uniform() - 1.0;
+      v[k] = rng.normal();
+    }
+    const double distance = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    const double sigma = distance * rng.uniform();         // apart at tau = 0
+    const double rate = trial % 3 == 0 ? 0.0 : 2.0 * rng.uniform();  // from fixed to fast growth
+    const double tau = contact_time(x, v, sigma, rate);
+    if (tau == kNever) {
+      // No root: f stays positive on a long grid (closest approach outside, or opening for ever).
+      ++misses;
+      for (double s = 0.01; s < 100; s *= 1.05) REQUIRE(gap_function(x, v, sigma, rate, s) > 0);
+      continue;
+    }
+    ++collisions;
+    REQUIRE(tau >= 0);
+    // f(tau) = 0 to round-off relative to the terms of f (|x|^2 scale), and f > 0 before: the first root.
+    const double scale = distance * distance + (sigma + rate * tau) * (sigma + rate * tau);
+    CHECK(std::abs(gap_function(x, v, sigma, rate, tau)) < 1e-12 * scale);
+    for (int k = 1; k < 64; ++k) REQUIRE(gap_function(x, v, sigma, rate, tau * k / 64.0) > -1e-12 * scale);
+    // closing at contact: d/dtau f < 0
+    double slope = 0;
+    for (int q = 0; q < 3; ++q) slope += 2 * (x[q] + v[q] * tau) * v[q];
+    slope -= 2 * rate * (sigma + rate * tau);
+    CHECK(slope <= 1e-9 * std::sqrt(scale));
+  }
+  CHECK(collisions > 5000);
+  CHECK(misses > 1000);
+}
+
+TEST_CASE("test_generate_ls_kernels contact time keeps its digits at jamming gaps", "[generate][ls]") {
+  // Head-on pair at gap h = 1e-13 sigma closing at speed 1: tau = h / (1 + rate) exactly, to ~1e-3 relative
+  // (c = |x|^2 - sigma^2 carries the gap with an absolute error of a few ulp of sigma^2).
+  const double sigma = 0.05;
+  for (double rate : {0.0, 1e-5, 0.02, 1000.0}) {
+    const double h = 1e-13 * sigma;
+    const double x[3] = {sigma + h, 0, 0};
+    const double v[3] = {-1.0, 0, 0};
+    const double tau = contact_time(x, v, sigma, rate);
+    CHECK(tau == Approx(h / (1.0 + rate)).epsilon(2e-3));
+  }
+  // Inside contact by round-off and closing: collide now. Inside and opening: never.
+  const double x[3] = {0.05 * (1 - 1e-16), 0, 0};
+  const double in[3] = {-1, 0, 0}, out[3] = {1, 0, 0};
+  CHECK(contact_time(x, in, 0.05, 0.0) == 0.0);
+  CHECK(contact_time(x, out, 0.05, 0.0) == kNever);
+  // Opening slower than the contact grows: caught up later (the a < 0 branch).
+  const double far[3] = {1.0, 0, 0}, slow[3] = {0.1, 0, 0};
+  CHECK(contact_time(far, slow, 0.5, 1.0) == Approx(0.5 / 0.9));
+}
+
+TEST_CASE("test_generate_ls_kernels collision law invariants", "[generate][ls]") {
+  Rng rng(3);
+  for (int trial = 0; trial < 10000; ++trial) {
+    const double g = trial % 4 == 0 ? 0.0 : std::pow(10.0, -5 + 8 * rng.uniform());  // 1e-5 .. 1e3
+    double n[3], vi[3], vj[3];
+    double norm = 0;
+    for (int k = 0; k < 3; ++k) {
+      n[k] = rng.normal();
+      norm += n[k] * n[k];
+      vi[k] = rng.normal() * (1 + g);
+      vj[k] = rng.normal() * (1 + g);
+    }
+    for (auto& c : n) c /= std::sqrt(norm);
+    double w = 0;
+    for (int k = 0; k < 3; ++k) w += (vi[k] - vj[k]) * n[k];
+    const double sigma = 0.05, distance = sigma;
+    if (w >= 2 * g) continue;  // not a collision (opening faster than the contact grows)
+    const CollisionOutcome out = collision_outcome(w, distance, sigma, g);
+    REQUIRE_FALSE(out.recovered);
+    double wi[3], wj[3];
+    for (int k = 0; k < 3; ++k) {
+      wi[k] = vi[k] + out.impulse * n[k];
+      wj[k] = vj[k] - out.impulse * n[k];
+    }
+    const double scale = 1 + std::abs(w) + g;
+    double w_after = 0, p0 = 0, p1 = 0, e0 = 0, e1 = 0;
+    for (int k = 0; k < 3; ++k) {
+      w_after += (wi[k] - wj[k]) * n[k];
+      REQUIRE(std::abs((vi[k] + vj[k]) - (wi[k] + wj[k])) < 1e-14 * scale);  // momentum
+      p0 += vi[k] * vi[k] + vj[k] * vj[k];
+      p1 += wi[k] * wi[k] + wj[k] * wj[k];
+      // tangential parts unchanged
+      const double ti = vi[k] - (vi[0] * n[0] + vi[1] * n[1] + vi[2] * n[2]) * n[k];
+      const double ti_after = wi[k] - (wi[0] * n[0] + wi[1] * n[1] + wi[2] * n[2]) * n[k];
+      REQUIRE(std::abs(ti - ti_after) < 1e-13 * scale);
+    }
+    e0 = 0.5 * p0;
+    e1 = 0.5 * p1;
+    // separation after = approach before + 4G; energy changes only through the kick: 2G (u + 2G).
+    REQUIRE(w_after == Approx(-w + 4 * g).epsilon(1e-12).margin(1e-13 * scale));
+    REQUIRE(e1 - e0 == Approx(2 * g * (-w + 2 * g)).margin(1e-12 * scale * scale));
+    REQUIRE(out.virial == Approx(-w));
+  }
+}
+
+TEST_CASE("test_generate_ls_kernels collision law guard always opens the pair", "[generate][ls]") {
+  // A pair found inside contact (distance < sigma) separating at almost exactly the growth rate: the plain law
+  // would leave it closing in the growth-adjusted sense; the guard must make it open.
+  const double g = 0.3, sigma = 1.0;
+  for (double eps : {1e-16, 1e-15, 1e-13}) {
+    const double distance = sigma * (1 - eps);
+    const double opening = 2 * g * sigma / distance;
+    for (double w : {opening * (1 - 1e-16), 2 * g, 2 * g * (1 - eps), opening}) {
+      const CollisionOutcome out = collision_outcome(w, distance, sigma, g);
+      const double w_after = w + 2 * out.impulse;
+      CHECK(w_after >= opening);  // gap opens (or holds) after
+    }
+  }
+  // At G = 0 a separating pair is left alone, an approaching one reflects.
+  CHECK(collision_outcome(0.1, 1.0, 1.0, 0.0).impulse == 0.0);
+  CHECK(collision_outcome(-0.1, 1.0, 1.0, 0.0).impulse == Approx(0.1));
+}
