@@ -25,7 +25,8 @@ template <class Calendar>
 Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius,
                          double growth_rate, int cells_per_side)
     : body_(positions.size()), event_(positions.size()), cell_(positions.size()), coord_(positions.size()),
-      cells_(cells_per_side, positions.size()), r0_(radius), growth_rate_(growth_rate) {
+      original_(positions.size()), slot_(positions.size()), cells_(cells_per_side, positions.size()), r0_(radius),
+      growth_rate_(growth_rate) {
   if (positions.size() != velocities.size() || positions.size() < 2 || positions.size() >= (1u << 31))
     throw std::logic_error("Engine: need matching positions and velocities, 2 <= n < 2^31");
   for (std::size_t i = 0; i < positions.size(); ++i) {
@@ -39,9 +40,35 @@ Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<V
     b.t = 0;
     b.event_time = 0;
     cell_[i] = cells_.index(coord_[i][0], coord_[i][1], coord_[i][2]);
-    cells_.insert(std::uint32_t(i), cell_[i]);
+    original_[i] = slot_[i] = std::uint32_t(i);
   }
   predict_all();
+}
+
+template <class Calendar>
+void Engine<Calendar>::reorder_by_cell() {
+  const std::size_t n = body_.size();
+  std::vector<std::uint32_t> start(cells_.cell_count() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++start[cell_[i] + 1];
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> order(n);  // new index -> old index
+  for (std::uint32_t i = 0; i < n; ++i) order[start[cell_[i]]++] = i;
+  std::vector<Body> body(n);
+  std::vector<std::uint32_t> cell(n), original(n);
+  std::vector<std::array<std::int16_t, 3>> coord(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    body[k] = body_[order[k]];
+    cell[k] = cell_[order[k]];
+    coord[k] = coord_[order[k]];
+    original[k] = original_[order[k]];
+    slot_[original[k]] = std::uint32_t(k);
+  }
+  body_.swap(body);
+  cell_.swap(cell);
+  coord_.swap(coord);
+  original_.swap(original);
+  cells_.clear();
+  for (std::uint32_t k = 0; k < n; ++k) cells_.insert(k, cell_[k]);
 }
 
 template <class Calendar>
@@ -261,6 +288,7 @@ template <class Calendar>
 void Engine<Calendar>::predict_all() {
   // As after the reference's synchronisation: everyone holds a check at now, processed in index order, so
   // each pair is first examined by its later particle.
+  reorder_by_cell();
   for (std::uint32_t i = 0; i < body_.size(); ++i) {
     event_[i] = {0, EventKind::kCheck, 0};
     body_[i].event_time = now_;
@@ -286,7 +314,7 @@ Vec3 Engine<Calendar>::momentum() const {
 
 template <class Calendar>
 Vec3 Engine<Calendar>::position(std::size_t i) const {
-  const Body& b = body_[i];
+  const Body& b = body_[slot_[i]];
   Vec3 x;
   for (int k = 0; k < 3; ++k) {
     double y = b.x[k] + b.v[k] * (now_ - b.t);

@@ -9,6 +9,9 @@
 //  - after a collision both particles re-predict. The reference code re-predicts the partner through a check
 //    event at the same instant; here it is done at once (same result, no calendar round trip) but still counted
 //    as the check event it is in the reference, so that "20 N events per cycle" means the same time span.
+// Memory order: particles are renumbered by cell at every synchronisation (a counting sort), so the 27 cells
+// scanned by a prediction hold particles that are close in memory; the accessors below take the original
+// index. (At N = 1e4 this alone cut the CPU time to jam by ~X; see the commit log.)
 // Delayed updates: a particle's position is stored at its own last-event time and extrapolated when needed;
 // synchronize() brings everyone to the present and rebases the clock to zero (done every cycle, so times stay
 // O(cycle length) and keep their precision however long the run).
@@ -91,15 +94,20 @@ class Engine {
 
   double mean_square_speed() const;  // <v^2>
   Vec3 momentum() const;
-  Vec3 position(std::size_t i) const;  // at now(), wrapped into [0, 1)
-  Vec3 velocity(std::size_t i) const { return {body_[i].v[0], body_[i].v[1], body_[i].v[2]}; }
-  std::uint32_t cell_of(std::size_t i) const { return cell_[i]; }
+  // Particle i (original index): position at now(), wrapped into [0, 1); velocity; cell.
+  Vec3 position(std::size_t i) const;
+  Vec3 velocity(std::size_t i) const {
+    const Body& b = body_[slot_[i]];
+    return {b.v[0], b.v[1], b.v[2]};
+  }
+  std::uint32_t cell_of(std::size_t i) const { return cell_[slot_[i]]; }
   const CellList& cells() const { return cells_; }
 
   // The smallest centre distance over all pairs and images at now() (box units), via the cell list.
   double min_distance() const;
 
  private:
+  void reorder_by_cell();
   void advance(std::uint32_t i);
   void predict(std::uint32_t i);
   void schedule(std::uint32_t i, double t, EventKind kind, std::uint32_t partner, std::uint8_t code);
@@ -110,6 +118,8 @@ class Engine {
   std::vector<PendingEvent> event_;
   std::vector<std::uint32_t> cell_;                 // flat cell index
   std::vector<std::array<std::int16_t, 3>> coord_;  // cell coordinates
+  std::vector<std::uint32_t> original_;             // internal index -> original index
+  std::vector<std::uint32_t> slot_;                 // original index -> internal index
   CellList cells_;
   Calendar calendar_;
   double now_ = 0, r0_ = 0, growth_rate_ = 0;
