@@ -32,7 +32,7 @@ ContactNetwork contact_network(const Packing& p, double gap_tolerance) {
             }
     return net;
   }
-  CellGrid grid(p.positions, p.box, cutoff);
+  CellGrid grid(p.positions, p.box, cutoff, 4 * p.size() + 27);  // dilute packings: no huge empty grid
   grid.for_each_pair(cutoff, [&](std::size_t i, std::size_t j, const Vec3&) { add(i, j); });
   return net;
 }

@@ -73,6 +73,8 @@ LsResult generate_ls(const LsParameters& p, const std::function<void(const LsPro
   };
   auto next_cycle = [&](double mean_square_speed) {
     engine.scale_velocities(1.0 / std::sqrt(mean_square_speed));
+    if (!engine.neighbour_lists() && !p.target_fraction && last.reduced_pressure(n) > p.neighbour_lists_from_pressure)
+      engine.use_neighbour_lists();
     engine.predict_all();
     ++st.cycles;
   };

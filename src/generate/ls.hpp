@@ -35,6 +35,9 @@ struct LsParameters {
   double equilibrate_time = 0;             // fixed-diameter run after the arrest (needs target_fraction)
   std::uint64_t events_per_cycle = 20;     // events per particle between velocity rescalings
   std::optional<std::uint64_t> max_events; // stop (unjammed) after this many events
+  // Implementation choice, not protocol: predict from neighbour lists instead of the 27 cells once the
+  // reduced pressure exceeds this (jamming runs only; +inf: never). Same physics, different bookkeeping.
+  double neighbour_lists_from_pressure = 100;
 };
 
 // Checks the parameters, throwing UsageError with a one-line message.

@@ -73,12 +73,17 @@ struct BruteForce {
   }
 };
 
-void compare_with_brute_force(std::size_t n, double fraction, double g, int collisions, std::uint64_t seed) {
+void compare_with_brute_force(std::size_t n, double fraction, double g, int collisions, std::uint64_t seed,
+                              bool lists = false) {
   const double r = std::cbrt(3 * fraction / (4 * M_PI * n));
   const double d_max = 2 * std::cbrt(3 * 0.7405 / (4 * M_PI * n));
   const std::vector<Vec3> x = random_spheres(n, r, seed);
   const InitialState s = random_initial_state(n, seed);
   HeapEngine engine(x, s.velocities, r, g, std::max(1, int(1 / d_max)));
+  if (lists) {
+    REQUIRE(engine.use_neighbour_lists());
+    engine.predict_all();
+  }
   BruteForce ref{x, s.velocities, r, g};
   std::vector<Vec3> before(n);
   for (int c = 0; c < collisions; ++c) {
@@ -135,6 +140,9 @@ TEST_CASE("test_generate_ls_engine matches a brute-force simulation event by eve
   SECTION("N=30, growing") { compare_with_brute_force(30, 0.2, 0.02, 200, 2); }
   SECTION("N=5, 1 cell per side, fast growth") { compare_with_brute_force(5, 0.1, 1.0, 100, 3); }
   SECTION("N=200, 5 cells per side, growing") { compare_with_brute_force(200, 0.35, 0.01, 300, 4); }
+  SECTION("N=200, neighbour lists, growing") { compare_with_brute_force(200, 0.35, 0.01, 600, 5, true); }
+  SECTION("N=100, neighbour lists, fixed") { compare_with_brute_force(100, 0.3, 0.0, 600, 6, true); }
+  SECTION("N=60, neighbour lists, 3 cells per side, fast growth") { compare_with_brute_force(60, 0.2, 0.5, 400, 7, true); }
 }
 
 TEST_CASE("test_generate_ls_engine conserves what it must over long runs", "[generate][ls]") {
@@ -142,8 +150,17 @@ TEST_CASE("test_generate_ls_engine conserves what it must over long runs", "[gen
   const double r = std::cbrt(3 * 0.3 / (4 * M_PI * n));  // random sequential addition jams near 0.38
   const std::vector<Vec3> x = random_spheres(n, r, 5);
   const InitialState s = random_initial_state(n, 5);
+  const bool lists = GENERATE(false, true);
+  CAPTURE(lists);
+  auto start = [&](HeapEngine& e) {
+    if (lists) {
+      REQUIRE(e.use_neighbour_lists());
+      e.predict_all();
+    }
+  };
   SECTION("fixed diameter: energy and momentum to round-off, no overlap") {
     HeapEngine e(x, s.velocities, r, 0.0, 5);
+    start(e);
     const double e0 = e.mean_square_speed();
     for (int cycle = 0; cycle < 10; ++cycle) {
       e.run(20 * n, kNever);
@@ -159,6 +176,7 @@ TEST_CASE("test_generate_ls_engine conserves what it must over long runs", "[gen
   SECTION("growing: momentum to round-off, energy grows only through the kicks, all particles in the box") {
     const double g = 0.01;
     HeapEngine e(x, s.velocities, r, g, 5);
+    start(e);
     for (int cycle = 0; cycle < 10; ++cycle) {
       const double k0 = 0.5 * n * e.mean_square_speed();
       const CycleReport rep = e.run(20 * n, kNever);

@@ -63,6 +63,22 @@ void Engine<Calendar>::reorder_by_cell() {
     original[k] = original_[order[k]];
     slot_[original[k]] = std::uint32_t(k);
   }
+  if (lists_) {
+    std::vector<std::uint32_t> renumber(n);
+    for (std::uint32_t k = 0; k < n; ++k) renumber[order[k]] = k;
+    std::vector<BoundingSphere> sphere(n);
+    std::vector<std::uint32_t> list(list_.size()), count(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t o = order[k];
+      sphere[k] = sphere_[o];
+      count[k] = list_count_[o];
+      for (std::uint32_t q = 0; q < count[k]; ++q)
+        list[k * list_capacity_ + q] = renumber[list_[std::size_t(o) * list_capacity_ + q]];
+    }
+    sphere_.swap(sphere);
+    list_.swap(list);
+    list_count_.swap(count);
+  }
   body_.swap(body);
   cell_.swap(cell);
   coord_.swap(coord);
@@ -87,18 +103,11 @@ void Engine<Calendar>::schedule(std::uint32_t i, double t, EventKind kind, std::
 }
 
 template <class Calendar>
-void Engine<Calendar>::predict(std::uint32_t i) {
+double Engine<Calendar>::transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const {
   const Body& bi = body_[i];
-  const double t0 = now_;
-  const double dti = t0 - bi.t;
-  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
   const double w = cells_.width();
-  const int n = cells_.per_side();
   const auto& ci = coord_[i];
-
-  // Transfer: the first face of the own cell that the centre reaches.
   double best = kNever;
-  std::uint8_t face = 0;
   for (int k = 0; k < 3; ++k) {
     double tk;
     if (bi.v[k] > 0) {
@@ -114,12 +123,33 @@ void Engine<Calendar>::predict(std::uint32_t i) {
     }
   }
   if (best < 0) best = 0;  // a centre a rounding error past its face: cross now
-  const double transfer_time = t0 + best;
+  return now_ + best;
+}
+
+template <class Calendar>
+void Engine<Calendar>::steal(std::uint32_t i, std::uint32_t j, double t, std::uint8_t image) {
+  // j's old partner (if any, and not i) is left with a check at its old time.
+  PendingEvent& ej = event_[j];
+  if (ej.kind == EventKind::kCollision && ej.partner != i) event_[ej.partner].kind = EventKind::kCheck;
+  schedule(j, t, EventKind::kCollision, i, opposite_image(image));
+  schedule(i, t, EventKind::kCollision, j, image);
+}
+
+template <class Calendar>
+void Engine<Calendar>::predict_cells(std::uint32_t i) {
+  const Body& bi = body_[i];
+  const double t0 = now_;
+  const double dti = t0 - bi.t;
+  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+  const int n = cells_.per_side();
+  const auto& ci = coord_[i];
+  std::uint8_t face = 0;
+  const double transfer = transfer_time(i, xi, face);
 
   // Collisions with the particles of the 27 neighbour cells (and their images).
   const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
   const double rate = 2.0 * growth_rate_;
-  double best_collision = transfer_time;  // a collision wins only if strictly earlier, as in the reference
+  double best = transfer;  // a collision wins only if strictly earlier, as in the reference
   std::uint32_t partner = 0;
   std::uint8_t image = 0;
   bool found = false;
@@ -152,8 +182,8 @@ void Engine<Calendar>::predict(std::uint32_t i) {
           if (b >= 0.0 && a >= 0.0) continue;  // opening for ever
           const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
           const double t = t0 + first_contact_time(a, b, c);
-          if (t < best_collision && t < bj.event_time) {
-            best_collision = t;
+          if (t < best && t < bj.event_time) {
+            best = t;
             partner = j;
             image = image_code(mx, my, mz);
             found = true;
@@ -162,18 +192,205 @@ void Engine<Calendar>::predict(std::uint32_t i) {
       }
     }
   }
+  if (found) steal(i, partner, best, image);
+  else if (transfer < kNever) schedule(i, transfer, EventKind::kTransfer, 0, face);
+  else schedule(i, kNever, EventKind::kNone, 0, 0);
+}
 
+namespace {
+// The nearest periodic image of a coordinate difference (valid for |d| < 1/2 after unwrapping by one box,
+// which holds for listed pairs: positions stay in [0, 1) up to round-off and pairs are closer than a cell).
+inline double nearest(double d) { return d > 0.5 ? d - 1.0 : (d < -0.5 ? d + 1.0 : d); }
+inline int image_of(double d) { return d > 0.5 ? 1 : (d < -0.5 ? -1 : 0); }
+}  // namespace
+
+template <class Calendar>
+double Engine<Calendar>::exit_time(std::uint32_t i, const double xi[3]) const {
+  // The core (centre x(t), radius r(t)) leaves the bounding sphere when |x - c| = rho - r(t): with
+  // D = x - c, M = rho - r now, |D + v tau| = M - G tau, a quadratic with f(0) = |D|^2 - M^2 <= 0.
+  const Body& b = body_[i];
+  const BoundingSphere& s = sphere_[i];
+  const double g = growth_rate_;
+  const double d[3] = {xi[0] - s.c[0], xi[1] - s.c[1], xi[2] - s.c[2]};
+  const double m = s.rho - radius();
+  const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
+  const double q = d[0] * b.v[0] + d[1] * b.v[1] + d[2] * b.v[2] + m * g;
+  const double c = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - m * m;
+  if (!(m > 0) || c >= 0) return now_;  // at the boundary already: rebuild now
+  double tau;
+  if (q > 0) tau = -c / (q + std::sqrt(std::max(0.0, q * q - a * c)));
+  else if (a > 0) tau = (std::sqrt(q * q - a * c) - q) / a;
+  else tau = g > 0 ? m / g : kNever;
+  if (g > 0 && tau > m / g) tau = m / g;  // the skin is used up by growth alone by then
+  return now_ + tau * (1.0 - 1e-9);      // a hair early: an early rebuild is harmless, a late one is not
+}
+
+template <class Calendar>
+void Engine<Calendar>::predict_listed(std::uint32_t i) {
+  const Body& bi = body_[i];
+  const double t0 = now_;
+  const double dti = t0 - bi.t;
+  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+  std::uint8_t face = 0;
+  const double transfer = transfer_time(i, xi, face);
+  const double exit = exit_time(i, xi);
+  const double horizon = std::min(transfer, exit);
+
+  const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
+  const double rate = 2.0 * growth_rate_;
+  double best = horizon;
+  std::uint32_t partner = 0;
+  std::uint8_t image = 0;
+  bool found = false;
+  const std::uint32_t* list = &list_[std::size_t(i) * list_capacity_];
+  const std::uint32_t count = list_count_[i];
+  for (std::uint32_t s = 0; s < count; ++s) {
+    const std::uint32_t j = list[s];
+    const Body& bj = body_[j];
+    const double dtj = t0 - bj.t;
+    const double rx = nearest(xi[0] - (bj.x[0] + bj.v[0] * dtj));
+    const double ry = nearest(xi[1] - (bj.x[1] + bj.v[1] * dtj));
+    const double rz = nearest(xi[2] - (bj.x[2] + bj.v[2] * dtj));
+    const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
+    const double b = rx * vx + ry * vy + rz * vz - sigma * rate;
+    const double a = vx * vx + vy * vy + vz * vz - rate * rate;
+    if (b >= 0.0 && a >= 0.0) continue;
+    const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
+    const double t = t0 + first_contact_time(a, b, c);
+    if (t < best && t < bj.event_time) {
+      best = t;
+      partner = j;
+      found = true;
+    }
+  }
   if (found) {
-    // Steal j: its old partner (if any, and not i) is left with a check at its old time.
-    PendingEvent& ej = event_[partner];
-    if (ej.kind == EventKind::kCollision && ej.partner != i) event_[ej.partner].kind = EventKind::kCheck;
-    schedule(partner, best_collision, EventKind::kCollision, i, opposite_image(image));
-    schedule(i, best_collision, EventKind::kCollision, partner, image);
-  } else if (transfer_time < kNever) {
-    schedule(i, transfer_time, EventKind::kTransfer, 0, face);
+    // The image that brings the partner next to i, for process_collision.
+    const Body& bj = body_[partner];
+    const double dtj = t0 - bj.t;
+    double m[3];
+    for (int k = 0; k < 3; ++k) m[k] = image_of(xi[k] - (bj.x[k] + bj.v[k] * dtj));
+    image = image_code(int(m[0]), int(m[1]), int(m[2]));
+    steal(i, partner, best, image);
+  } else if (exit < transfer) {
+    schedule(i, exit, EventKind::kExit, 0, 0);
+  } else if (transfer < kNever) {
+    schedule(i, transfer, EventKind::kTransfer, 0, face);
   } else {
     schedule(i, kNever, EventKind::kNone, 0, 0);
   }
+}
+
+template <class Calendar>
+double Engine<Calendar>::skin() const {
+  return (cells_.width() - 2.0 * radius()) / 3.0 * (1.0 - 1e-9);
+}
+
+template <class Calendar>
+void Engine<Calendar>::grow_lists() {
+  const std::uint32_t bigger = list_capacity_ * 2;
+  std::vector<std::uint32_t> l(body_.size() * bigger);
+  for (std::size_t i = 0; i < body_.size(); ++i)
+    for (std::uint32_t k = 0; k < list_count_[i]; ++k) l[i * bigger + k] = list_[i * list_capacity_ + k];
+  list_.swap(l);
+  list_capacity_ = bigger;
+}
+
+template <class Calendar>
+void Engine<Calendar>::list_add(std::uint32_t i, std::uint32_t j) {
+  if (list_count_[i] == list_capacity_) grow_lists();
+  list_[std::size_t(i) * list_capacity_ + list_count_[i]++] = j;
+}
+
+template <class Calendar>
+void Engine<Calendar>::list_remove(std::uint32_t i, std::uint32_t j) {
+  std::uint32_t* l = &list_[std::size_t(i) * list_capacity_];
+  const std::uint32_t count = list_count_[i];
+  for (std::uint32_t k = 0; k < count; ++k)
+    if (l[k] == j) {
+      l[k] = l[count - 1];
+      --list_count_[i];
+      return;
+    }
+  throw std::logic_error("Engine: neighbour lists out of sync");
+}
+
+template <class Calendar>
+void Engine<Calendar>::rebuild_list(std::uint32_t i) {
+  const std::uint32_t* old = &list_[std::size_t(i) * list_capacity_];
+  for (std::uint32_t k = 0; k < list_count_[i]; ++k) list_remove(old[k], i);
+  list_count_[i] = 0;
+  advance(i);
+  BoundingSphere& si = sphere_[i];
+  for (int k = 0; k < 3; ++k) si.c[k] = body_[i].x[k];
+  si.rho = radius() + skin();
+  const int n = cells_.per_side();
+  const auto& ci = coord_[i];
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::uint32_t cell =
+            cells_.index((ci[0] + dx + n) % n, (ci[1] + dy + n) % n, (ci[2] + dz + n) % n);
+        const std::uint32_t* members = cells_.members(cell);
+        for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+          const std::uint32_t j = members[s];
+          if (j == i) continue;
+          const BoundingSphere& sj = sphere_[j];
+          double d2 = 0;
+          for (int k = 0; k < 3; ++k) {
+            const double d = nearest(si.c[k] - sj.c[k]);
+            d2 += d * d;
+          }
+          const double reach = (si.rho + sj.rho) * (1.0 + 1e-12);
+          if (d2 < reach * reach) {
+            list_add(i, j);
+            list_add(j, i);
+          }
+        }
+      }
+  ++counters_.list_rebuilds;
+}
+
+template <class Calendar>
+bool Engine<Calendar>::use_neighbour_lists() {
+  if (cells_.per_side() < 3 || !(skin() > 1e-3 * cells_.width())) return false;
+  const std::size_t n = body_.size();
+  sphere_.resize(n);
+  list_count_.assign(n, 0);
+  list_.assign(n * list_capacity_, 0);
+  const double rho = radius() + skin();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    advance(i);
+    for (int k = 0; k < 3; ++k) sphere_[i].c[k] = body_[i].x[k];
+    sphere_[i].rho = rho;
+  }
+  // Every pair once (j > i): each cell pair within reach is met once per image, and with >= 3 cells per side
+  // the nearest image is the only one within reach.
+  const int nc = cells_.per_side();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto& ci = coord_[i];
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::uint32_t cell =
+              cells_.index((ci[0] + dx + nc) % nc, (ci[1] + dy + nc) % nc, (ci[2] + dz + nc) % nc);
+          for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+            const std::uint32_t j = cells_.members(cell)[s];
+            if (j <= i) continue;
+            double d2 = 0;
+            for (int k = 0; k < 3; ++k) {
+              const double d = nearest(sphere_[i].c[k] - sphere_[j].c[k]);
+              d2 += d * d;
+            }
+            const double reach = 2.0 * rho * (1.0 + 1e-12);
+            if (d2 < reach * reach) {
+              list_add(i, j);
+              list_add(j, i);
+            }
+          }
+        }
+  }
+  lists_ = true;
+  return true;
 }
 
 template <class Calendar>
@@ -188,10 +405,15 @@ void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
   double r[3];
   for (int k = 0; k < 3; ++k) r[k] = bi.x[k] - (bj.x[k] + m[k]);
   const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double sigma = 2.0 * radius();
+  // A processed collision is at contact to round-off (or inside it by round-off, when resolved at once);
+  // anything else is a bookkeeping defect, and continuing would hide it.
+  if (!(dist < sigma * (1 + 1e-9) && dist > sigma * (1 - 1e-6)))
+    throw std::logic_error("Engine: collision processed away from contact");
   double nrm[3];
   for (int k = 0; k < 3; ++k) nrm[k] = r[k] / dist;
   const double w = (bi.v[0] - bj.v[0]) * nrm[0] + (bi.v[1] - bj.v[1]) * nrm[1] + (bi.v[2] - bj.v[2]) * nrm[2];
-  const CollisionOutcome out = collision_outcome(w, dist, 2.0 * radius(), growth_rate_);
+  const CollisionOutcome out = collision_outcome(w, dist, sigma, growth_rate_);
   for (int k = 0; k < 3; ++k) {
     bi.v[k] += out.impulse * nrm[k];
     bj.v[k] -= out.impulse * nrm[k];
@@ -215,12 +437,11 @@ void Engine<Calendar>::process_transfer(std::uint32_t i) {
   const bool up = event_[i].code % 2 == 1;
   const int n = cells_.per_side();
   int c = coord_[i][axis] + (up ? 1 : -1);
-  if (c == n) {
-    c = 0;
-    body_[i].x[axis] -= 1.0;
-  } else if (c < 0) {
-    c = n - 1;
-    body_[i].x[axis] += 1.0;
+  if (c == n || c < 0) {
+    const double shift = c == n ? -1.0 : 1.0;
+    c = c == n ? 0 : n - 1;
+    body_[i].x[axis] += shift;
+    if (lists_) sphere_[i].c[axis] += shift;
   }
   cells_.remove(i, cell_[i]);
   coord_[i][axis] = std::int16_t(c);
@@ -253,6 +474,10 @@ CycleReport Engine<Calendar>::run(std::uint64_t max_events, double horizon) {
       case EventKind::kTransfer: process_transfer(i); break;
       case EventKind::kCheck:
         ++counters_.orphan_checks;
+        predict(i);
+        break;
+      case EventKind::kExit:
+        rebuild_list(i);
         predict(i);
         break;
       case EventKind::kNone: break;

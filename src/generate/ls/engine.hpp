@@ -9,6 +9,15 @@
 //  - after a collision both particles re-predict. The reference code re-predicts the partner through a check
 //    event at the same instant; here it is done at once (same result, no calendar round trip) but still counted
 //    as the check event it is in the reference, so that "20 N events per cycle" means the same time span.
+// Neighbour lists (optional, needs >= 3 cells per side): near jamming every particle rattles in a cage and
+// collides over and over with the same ~10 neighbours, while the 27 cells hold ~40 candidates. In this mode each
+// particle owns a bounding sphere (centre c, radius rho) that contains its core until its "exit" event (a
+// quadratic in time, since the core grows), and its list holds the particles whose bounding spheres overlap its
+// own: only those can touch it before one of the two exits. Lists are rebuilt at exits (from the 27 cells,
+// which stay current through the transfer events), so they stay symmetric and exact. The skin
+// delta = rho - r is capped at (w - 2r)/3 (w = cell width) at every rebuild, which keeps every overlapping
+// bounding sphere within the 27 cells (w >= 2r + delta_i + 2 * remaining margin of any neighbour). Exit events
+// and rebuilds are not events of the reference and are not counted in events().
 // Memory order: particles are renumbered by cell at every synchronisation (a counting sort), so the 27 cells
 // scanned by a prediction hold particles that are close in memory; the accessors below take the original
 // index. (At N = 1e4 this alone cut the CPU time to jam by ~X; see the commit log.)
@@ -36,7 +45,12 @@ struct alignas(64) Body {
   double event_time;  // this particle's pending event (copy of the calendar's key, read by neighbours)
 };
 
-enum class EventKind : std::uint8_t { kNone, kCollision, kTransfer, kCheck };
+enum class EventKind : std::uint8_t { kNone, kCollision, kTransfer, kCheck, kExit };
+
+struct BoundingSphere {
+  double c[3];  // centre, in the frame of the particle's position
+  double rho;   // radius (box units)
+};
 
 struct PendingEvent {
   std::uint32_t partner;  // collision partner
@@ -50,6 +64,7 @@ struct EngineCounters {
   std::uint64_t orphan_checks = 0;  // check events of particles whose partner was stolen
   std::uint64_t resync_checks = 0;  // the N re-predictions after each synchronisation
   std::uint64_t recoveries = 0;     // the collision law's round-off guard acted (see collision_law.hpp)
+  std::uint64_t list_rebuilds = 0;  // neighbour-list exits (not reference events)
   // As the reference counts them: each collision is followed by its partner's check event.
   std::uint64_t events() const { return 2 * collisions + transfers + orphan_checks + resync_checks; }
 };
@@ -90,6 +105,10 @@ class Engine {
   // After synchronize(): multiply all velocities / change G, then predict_all() before run().
   void scale_velocities(double factor);
   void set_growth_rate(double g) { growth_rate_ = g; }
+  // Switches the prediction to neighbour lists (after synchronize(), before predict_all()); false if the box
+  // has fewer than 3 cells per side or the cells leave no room for a skin.
+  bool use_neighbour_lists();
+  bool neighbour_lists() const { return lists_; }
   void predict_all();
 
   double mean_square_speed() const;  // <v^2>
@@ -109,7 +128,17 @@ class Engine {
  private:
   void reorder_by_cell();
   void advance(std::uint32_t i);
-  void predict(std::uint32_t i);
+  void predict(std::uint32_t i) { lists_ ? predict_listed(i) : predict_cells(i); }
+  void predict_cells(std::uint32_t i);
+  void predict_listed(std::uint32_t i);
+  double transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const;
+  double exit_time(std::uint32_t i, const double xi[3]) const;
+  void steal(std::uint32_t i, std::uint32_t j, double t, std::uint8_t image);
+  double skin() const;
+  void rebuild_list(std::uint32_t i);
+  void list_add(std::uint32_t i, std::uint32_t j);
+  void list_remove(std::uint32_t i, std::uint32_t j);
+  void grow_lists();
   void schedule(std::uint32_t i, double t, EventKind kind, std::uint32_t partner, std::uint8_t code);
   void process_collision(std::uint32_t i, CycleReport& report);
   void process_transfer(std::uint32_t i);
@@ -122,6 +151,11 @@ class Engine {
   std::vector<std::uint32_t> slot_;                 // original index -> internal index
   CellList cells_;
   Calendar calendar_;
+  bool lists_ = false;
+  std::vector<BoundingSphere> sphere_;
+  std::uint32_t list_capacity_ = 32;
+  std::vector<std::uint32_t> list_;        // i * list_capacity_ + k
+  std::vector<std::uint32_t> list_count_;
   double now_ = 0, r0_ = 0, growth_rate_ = 0;
   EngineCounters counters_;
 };
