@@ -15,8 +15,6 @@ namespace granpack {
 
 namespace {
 
-using Engine = ls::Engine<ls::BinaryHeapCalendar>;
-
 constexpr double kDensestPacking = 0.74048048969306104;  // pi / sqrt(18): no packing of equal spheres is denser
 constexpr double kOverlapRefused = 1e-9;                 // relative overlap that would mean a defect
 
@@ -47,8 +45,11 @@ void validate(const LsParameters& p) {
   if (p.max_events && *p.max_events < 1) throw UsageError("--max-events must be at least 1");
 }
 
-LsResult generate_ls(const LsParameters& p, const std::function<void(const LsProgress&)>& on_cycle) {
-  validate(p);
+namespace {
+
+template <class Calendar>
+LsResult run_protocol(const LsParameters& p, const std::function<void(const LsProgress&)>& on_cycle) {
+  using Engine = ls::Engine<Calendar>;
   const std::size_t n = p.n;
   const double max_fraction = p.target_fraction ? *p.target_fraction : kDensestPacking;
   const int cells = cells_per_side(max_fraction, n);
@@ -58,6 +59,9 @@ LsResult generate_ls(const LsParameters& p, const std::function<void(const LsPro
   ls::InitialState start = ls::random_initial_state(n, p.seed);
   Engine engine(start.positions, start.velocities, 0.0, p.growth_rate, cells);
   start = {};
+  if (!p.target_fraction && p.neighbour_lists_from_pressure <= 1) engine.use_neighbour_lists();
+  // The first predictions count in the first cycle, as the reference's initial checks do.
+  engine.predict_all();
 
   LsStatistics st;
   st.cells_per_side = cells;
@@ -66,16 +70,20 @@ LsResult generate_ls(const LsParameters& p, const std::function<void(const LsPro
   ls::StopReason reason = ls::StopReason::kEventLimit;
   ls::PressureWindow previous, last;  // the last two cycles
   bool arrested = false;
+  std::uint64_t cycle_start = 0;  // events counted when the current cycle began
 
   auto events_left = [&]() {
     const std::uint64_t done = engine.counters().events();
-    return done >= event_limit ? std::uint64_t(0) : std::min(per_cycle, event_limit - done);
+    const std::uint64_t in_cycle = done - cycle_start;
+    const std::uint64_t cycle_left = in_cycle >= per_cycle ? 1 : per_cycle - in_cycle;
+    return done >= event_limit ? std::uint64_t(0) : std::min(cycle_left, event_limit - done);
   };
   auto next_cycle = [&](double mean_square_speed) {
     engine.scale_velocities(1.0 / std::sqrt(mean_square_speed));
     if (!engine.neighbour_lists() && !p.target_fraction && last.reduced_pressure(n) > p.neighbour_lists_from_pressure)
       engine.use_neighbour_lists();
     engine.predict_all();
+    cycle_start = engine.counters().events();
     ++st.cycles;
   };
 
@@ -229,6 +237,14 @@ LsResult generate_ls(const LsParameters& p, const std::function<void(const LsPro
   s.set("backbone_mean_contacts", st.backbone_mean_contacts);
   out.stats = st;
   return out;
+}
+
+}  // namespace
+
+LsResult generate_ls(const LsParameters& p, const std::function<void(const LsProgress&)>& on_cycle) {
+  validate(p);
+  if (p.calendar == LsCalendar::kTournament) return run_protocol<ls::TournamentCalendar>(p, on_cycle);
+  return run_protocol<ls::BinaryHeapCalendar>(p, on_cycle);
 }
 
 }  // namespace granpack

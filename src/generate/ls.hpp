@@ -26,6 +26,8 @@
 
 namespace granpack {
 
+enum class LsCalendar { kBinaryHeap, kTournament };
+
 struct LsParameters {
   std::size_t n = 0;
   std::uint64_t seed = 0;
@@ -37,7 +39,8 @@ struct LsParameters {
   std::optional<std::uint64_t> max_events; // stop (unjammed) after this many events
   // Implementation choice, not protocol: predict from neighbour lists instead of the 27 cells once the
   // reduced pressure exceeds this (jamming runs only; +inf: never). Same physics, different bookkeeping.
-  double neighbour_lists_from_pressure = 100;
+  double neighbour_lists_from_pressure = 0;
+  LsCalendar calendar = LsCalendar::kBinaryHeap;  // implementation choice (see ls/event_calendar.hpp)
 };
 
 // Checks the parameters, throwing UsageError with a one-line message.

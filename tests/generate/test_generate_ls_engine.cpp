@@ -80,10 +80,8 @@ void compare_with_brute_force(std::size_t n, double fraction, double g, int coll
   const std::vector<Vec3> x = random_spheres(n, r, seed);
   const InitialState s = random_initial_state(n, seed);
   HeapEngine engine(x, s.velocities, r, g, std::max(1, int(1 / d_max)));
-  if (lists) {
-    REQUIRE(engine.use_neighbour_lists());
-    engine.predict_all();
-  }
+  if (lists) REQUIRE(engine.use_neighbour_lists());
+  engine.predict_all();
   BruteForce ref{x, s.velocities, r, g};
   std::vector<Vec3> before(n);
   for (int c = 0; c < collisions; ++c) {
@@ -122,6 +120,7 @@ TEST_CASE("test_generate_ls_engine head-on pairs, direct and through the boundar
         v = {{-1, 0, 0}, {1, 0, 0}};
       }
       HeapEngine e(x, v, r, g, 3);
+      e.predict_all();
       const double contact = (0.4 - 2 * r) / (2 + 2 * g);
       e.run(1000, contact * (1 - 1e-12));
       CHECK(e.counters().collisions == 0);
@@ -153,10 +152,8 @@ TEST_CASE("test_generate_ls_engine conserves what it must over long runs", "[gen
   const bool lists = GENERATE(false, true);
   CAPTURE(lists);
   auto start = [&](HeapEngine& e) {
-    if (lists) {
-      REQUIRE(e.use_neighbour_lists());
-      e.predict_all();
-    }
+    if (lists) REQUIRE(e.use_neighbour_lists());
+    e.predict_all();
   };
   SECTION("fixed diameter: energy and momentum to round-off, no overlap") {
     HeapEngine e(x, s.velocities, r, 0.0, 5);

@@ -19,6 +19,13 @@ inline void image_offset(std::uint8_t code, double m[3]) {
 }
 constexpr std::uint8_t opposite_image(std::uint8_t code) { return std::uint8_t(26 - code); }
 
+// True when the contact time of a closing pair (b < 0, a > 0, c > 0) is certainly not below `limit`, without
+// the square root: the root c / (sqrt(b^2 - ac) - b) exceeds c / (2|b|) when ac > 0. Most candidates of a
+// prediction are rejected here (their contact is later than the best so far or than their own next event).
+inline bool cannot_beat(double a, double b, double c, double limit) {
+  return a > 0.0 && c > 0.0 && b < 0.0 && c >= -2.0 * b * limit;
+}
+
 }  // namespace
 
 template <class Calendar>
@@ -41,8 +48,8 @@ Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<V
     b.event_time = 0;
     cell_[i] = cells_.index(coord_[i][0], coord_[i][1], coord_[i][2]);
     original_[i] = slot_[i] = std::uint32_t(i);
+    cells_.insert(std::uint32_t(i), cell_[i]);
   }
-  predict_all();
 }
 
 template <class Calendar>
@@ -143,13 +150,11 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
   const int n = cells_.per_side();
   const auto& ci = coord_[i];
-  std::uint8_t face = 0;
-  const double transfer = transfer_time(i, xi, face);
 
   // Collisions with the particles of the 27 neighbour cells (and their images).
   const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
   const double rate = 2.0 * growth_rate_;
-  double best = transfer;  // a collision wins only if strictly earlier, as in the reference
+  double best = kNever;
   std::uint32_t partner = 0;
   std::uint8_t image = 0;
   bool found = false;
@@ -181,6 +186,7 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
           const double a = vx * vx + vy * vy + vz * vz - rate * rate;
           if (b >= 0.0 && a >= 0.0) continue;  // opening for ever
           const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
+          if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) continue;
           const double t = t0 + first_contact_time(a, b, c);
           if (t < best && t < bj.event_time) {
             best = t;
@@ -192,9 +198,45 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
       }
     }
   }
-  if (found) steal(i, partner, best, image);
+  // The transfer, computed exactly only if it may come first (a collision wins only if strictly earlier).
+  std::uint8_t face = 0;
+  const double transfer = found && !face_before(i, xi, best - t0) ? kNever : transfer_time(i, xi, face);
+  if (found && best < transfer) steal(i, partner, best, image);
   else if (transfer < kNever) schedule(i, transfer, EventKind::kTransfer, 0, face);
   else schedule(i, kNever, EventKind::kNone, 0, 0);
+}
+
+template <class Calendar>
+bool Engine<Calendar>::face_before(std::uint32_t i, const double xi[3], double tau) const {
+  // A face is reached within tau only if some axis's distance to it is below |v_k| tau (no divisions); a
+  // margin of 1e-12 tau keeps rounding on the safe side (then the exact time decides).
+  const Body& b = body_[i];
+  const double w = cells_.width();
+  const auto& ci = coord_[i];
+  for (int k = 0; k < 3; ++k) {
+    const double v = b.v[k];
+    const double dist = v > 0 ? double(ci[k] + 1) * w - xi[k] : xi[k] - double(ci[k]) * w;
+    if (dist <= std::abs(v) * tau * (1.0 + 1e-12)) return true;
+  }
+  return false;
+}
+
+template <class Calendar>
+bool Engine<Calendar>::exit_before(std::uint32_t i, const double xi[3], double tau) const {
+  // f(t) = |D + v t|^2 - (M - G t)^2 is negative at 0; if it is convex (|v| >= G) and still clearly negative
+  // at tau with margin left, the core stays inside on [0, tau]. Otherwise the exact time decides.
+  const Body& b = body_[i];
+  const BoundingSphere& s = sphere_[i];
+  const double g = growth_rate_;
+  const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
+  const double left = s.rho - radius() - g * tau;
+  if (!(a >= 0) || !(left > 0)) return true;
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = xi[k] - s.c[k] + b.v[k] * tau;
+    d2 += d * d;
+  }
+  return !(d2 < left * left * (1.0 - 1e-9));
 }
 
 namespace {
@@ -231,14 +273,9 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   const double t0 = now_;
   const double dti = t0 - bi.t;
   const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
-  std::uint8_t face = 0;
-  const double transfer = transfer_time(i, xi, face);
-  const double exit = exit_time(i, xi);
-  const double horizon = std::min(transfer, exit);
-
   const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
   const double rate = 2.0 * growth_rate_;
-  double best = horizon;
+  double best = kNever;
   std::uint32_t partner = 0;
   std::uint8_t image = 0;
   bool found = false;
@@ -256,6 +293,7 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
     const double a = vx * vx + vy * vy + vz * vz - rate * rate;
     if (b >= 0.0 && a >= 0.0) continue;
     const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
+    if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) continue;
     const double t = t0 + first_contact_time(a, b, c);
     if (t < best && t < bj.event_time) {
       best = t;
@@ -263,6 +301,11 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
       found = true;
     }
   }
+  // Transfer and exit, computed exactly only if they may come before the collision found.
+  std::uint8_t face = 0;
+  const double transfer = found && !face_before(i, xi, best - t0) ? kNever : transfer_time(i, xi, face);
+  const double exit = found && !exit_before(i, xi, best - t0) ? kNever : exit_time(i, xi);
+  if (found && !(best < transfer && best < exit)) found = false;
   if (found) {
     // The image that brings the partner next to i, for process_collision.
     const Body& bj = body_[partner];

@@ -84,7 +84,8 @@ template <class Calendar>
 class Engine {
  public:
   // positions in [0, 1)^3 (box units), velocities, radius at time 0, growth rate G (radius per unit time),
-  // cells per side (each cell must stay wider than the largest diameter the run reaches).
+  // cells per side (each cell must stay wider than the largest diameter the run reaches). Nothing is
+  // predicted yet: optionally use_neighbour_lists(), then predict_all() before run().
   Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius, double growth_rate,
          int cells_per_side);
 
@@ -133,6 +134,8 @@ class Engine {
   void predict_listed(std::uint32_t i);
   double transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const;
   double exit_time(std::uint32_t i, const double xi[3]) const;
+  bool face_before(std::uint32_t i, const double xi[3], double tau) const;
+  bool exit_before(std::uint32_t i, const double xi[3], double tau) const;
   void steal(std::uint32_t i, std::uint32_t j, double t, std::uint8_t image);
   double skin() const;
   void rebuild_list(std::uint32_t i);

@@ -1,0 +1,42 @@
+#!/bin/bash
+# make bench section "ls": the Lubachevsky-Stillinger generator. Prints TSV on stdout:
+#  - rate: collisions and events per CPU second, CPU seconds, peak memory, collisions needed to jam, for
+#    N = 1e3, 1e4, 1e5 and several growth rates (one seed each; CPU time from getrusage in-process);
+#  - calendar: the two event calendars on the same run (identical event order, so only the time differs);
+#  - target: CPU time to jam N = 1e4 at G = 0.0232 against the reference code's 43 s on this machine type
+#    (issue 3: target ratio <= 0.5, reaching phi 0.629 +- 0.004), and collisions/s against its 2.0-2.6e5;
+#  - calibration: the machine-speed loop, so that runs on other (or loaded) machines can be compared.
+# Env: BENCH_BIN (build/bench), ROOT. LS_BENCH_QUICK=1 skips the N = 1e5 runs.
+set -euo pipefail
+BENCH_BIN=${BENCH_BIN:-$(dirname "$0")/../../build/bench}
+RUN="$BENCH_BIN/bench_generate_ls_run"
+REFERENCE_CPU_SECONDS=43        # Skoge/Donev code, N = 1e4, G = 0.0232, these machines (issue 3)
+REFERENCE_RATE=230000           # its collisions per CPU second, 2.0-2.6e5 (issue 3), mid value
+
+printf 'section\tn\tgrowth_rate\tgamma\tcalendar\tstop_reason\tpacking_fraction\tcollisions\tevents\tcpu_seconds\tcollisions_per_second\tevents_per_second\tpeak_rss_kb\tcollisions_per_particle\tload_average\n'
+row() {  # section n g calendar-flag
+  local section=$1 n=$2 g=$3 flag=${4:-}
+  local load; load=$(cut -d' ' -f1 /proc/loadavg)
+  local out; out=$("$RUN" "$n" "$g" 1 $flag)
+  IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss <<< "$out"
+  local cal=heap; [ "$flag" = "--tournament" ] && cal=tournament
+  awk -v s="$section" -v n="$rn" -v g="$rg" -v cal="$cal" -v reason="$reason" -v phi="$phi" -v c="$coll" \
+      -v e="$events" -v cpu="$cpu" -v cps="$cps" -v eps="$eps" -v rss="$rss" -v load="$load" \
+      'BEGIN { printf "%s\t%s\t%s\t%g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%.1f\t%s\n", s, n, g, 2 * g, cal, reason, phi, c, e, cpu, cps, eps, rss, c / n, load }'
+}
+
+for g in 500 5 0.5 0.05 0.0069 0.0032; do row rate 1000 "$g"; done
+for g in 500 0.5 0.05 0.0232 0.0032; do row rate 10000 "$g"; done
+if [ "${LS_BENCH_QUICK:-0}" != 1 ]; then
+  for g in 500 0.05; do row rate 100000 "$g"; done
+fi
+row calendar 10000 0.0232
+row calendar 10000 0.0232 --tournament
+
+# The target row, from a fresh run of the reference case.
+load=$(cut -d' ' -f1 /proc/loadavg)
+IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss <<< "$("$RUN" 10000 0.0232 1)"
+awk -v phi="$phi" -v cpu="$cpu" -v cps="$cps" -v ref="$REFERENCE_CPU_SECONDS" -v refr="$REFERENCE_RATE" -v load="$load" \
+  'BEGIN { printf "target\t10000\t0.0232\t0.0464\theap\tcpu_ratio_to_reference=%.3f\t%s\t\t\t%s\t%s\t\t\trate_ratio_to_reference=%.2f\t%s\n", cpu / ref, phi, cpu, cps, cps / refr, load }'
+calib=$("$BENCH_BIN/bench_util_calibrate" | cut -f2)
+printf 'calibration\t\t\t\t\t\t\t\t\t\t%s\t\t\titerations_per_second\t%s\n' "$calib" "$(cut -d' ' -f1 /proc/loadavg)"
