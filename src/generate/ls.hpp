@@ -26,7 +26,7 @@
 
 namespace granpack {
 
-enum class LsCalendar { kBinaryHeap, kTournament };
+enum class LsCalendar { kBinaryHeap, kQuaternaryHeap, kTournament };
 
 struct LsParameters {
   std::size_t n = 0;
@@ -39,7 +39,7 @@ struct LsParameters {
   std::optional<std::uint64_t> max_events; // stop (unjammed) after this many events
   // Implementation choice, not protocol: predict from neighbour lists instead of the 27 cells once the
   // reduced pressure exceeds this (jamming runs only; +inf: never). Same physics, different bookkeeping.
-  double neighbour_lists_from_pressure = 0;
+  double neighbour_lists_from_pressure = 10;
   LsCalendar calendar = LsCalendar::kBinaryHeap;  // implementation choice (see ls/event_calendar.hpp)
 };
 
@@ -52,6 +52,7 @@ struct LsStatistics {
   double reduced_pressure = 0;    // last cycle, or the equilibration average
   double equilibration_pressure = std::numeric_limits<double>::quiet_NaN();
   std::uint64_t collisions = 0, events = 0, transfers = 0, checks = 0, recoveries = 0, cycles = 0;
+  std::uint64_t list_rebuilds = 0;  // neighbour-list exits (bookkeeping, not reference events)
   double simulated_time = 0;      // total, box units
   double equilibration_time = 0;  // of it, at fixed diameter
   double overlap_removed = 0;     // relative shrink of the diameter applied before storing

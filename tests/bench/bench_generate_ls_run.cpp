@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   for (int k = 4; k < argc; ++k) {
     if (std::strcmp(argv[k], "--cycles") == 0) cycles = true;
     else if (std::strcmp(argv[k], "--tournament") == 0) p.calendar = granpack::LsCalendar::kTournament;
+    else if (std::strcmp(argv[k], "--heap4") == 0) p.calendar = granpack::LsCalendar::kQuaternaryHeap;
     else if (std::strncmp(argv[k], "--lists=", 8) == 0) p.neighbour_lists_from_pressure = std::strtod(argv[k] + 8, nullptr);
     else p.max_events = std::strtoull(argv[k], nullptr, 10);
   }
@@ -48,10 +49,10 @@ int main(int argc, char** argv) {
   const double cpu = cpu_seconds() - t0;
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  std::printf("%zu\t%g\t%llu\t%s\t%.6f\t%llu\t%llu\t%llu\t%.3f\t%.4g\t%.4g\t%ld\n", p.n, p.growth_rate,
+  std::printf("%zu\t%g\t%llu\t%s\t%.6f\t%llu\t%llu\t%llu\t%.3f\t%.4g\t%.4g\t%ld\t%llu\n", p.n, p.growth_rate,
               (unsigned long long)p.seed, r.stats.stop_reason.c_str(), r.stats.packing_fraction,
               (unsigned long long)r.stats.collisions, (unsigned long long)r.stats.events,
               (unsigned long long)r.stats.transfers, cpu, double(r.stats.collisions) / cpu,
-              double(r.stats.events) / cpu, u.ru_maxrss);
+              double(r.stats.events) / cpu, u.ru_maxrss, (unsigned long long)r.stats.list_rebuilds);
   return 0;
 }

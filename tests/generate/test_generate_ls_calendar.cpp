@@ -60,6 +60,10 @@ TEST_CASE("test_generate_ls_calendar binary heap orders like a sorted list", "[g
   for (std::size_t n : {1, 2, 3, 7, 64, 100, 1000}) check_against_sorted_list<BinaryHeapCalendar>(n, n);
 }
 
+TEST_CASE("test_generate_ls_calendar 4-ary heap orders like a sorted list", "[generate][ls]") {
+  for (std::size_t n : {1, 2, 3, 4, 5, 7, 64, 100, 1000}) check_against_sorted_list<QuaternaryHeapCalendar>(n, n);
+}
+
 TEST_CASE("test_generate_ls_calendar tournament tree orders like a sorted list", "[generate][ls]") {
   for (std::size_t n : {1, 2, 3, 7, 64, 100, 1000}) check_against_sorted_list<TournamentCalendar>(n, n);
 }

@@ -156,9 +156,15 @@ class Engine {
   Calendar calendar_;
   bool lists_ = false;
   std::vector<BoundingSphere> sphere_;
-  std::uint32_t list_capacity_ = 32;
-  std::vector<std::uint32_t> list_;        // i * list_capacity_ + k
-  std::vector<std::uint32_t> list_count_;
+  // Particle i's list: list_of(i)[0] = count, then the neighbours; list_stride_ words per particle, a multiple
+  // of one cache line (16 words), so a list of up to 15 neighbours is a single line.
+  struct alignas(64) ListLine {
+    std::uint32_t word[16];
+  };
+  std::uint32_t list_stride_ = 16;
+  std::vector<ListLine> list_;
+  std::uint32_t* list_of(std::uint32_t i) { return list_[0].word + std::size_t(i) * list_stride_; }
+  const std::uint32_t* list_of(std::uint32_t i) const { return list_[0].word + std::size_t(i) * list_stride_; }
   double now_ = 0, r0_ = 0, growth_rate_ = 0;
   EngineCounters counters_;
 };

@@ -3,10 +3,12 @@
 // Order is by (time, particle index): ties are broken by index, so the event order (and the output bytes) never
 // depends on anything but the state.
 //
-// Two interchangeable implementations with the same interface (the engine is a template over them):
+// Interchangeable implementations with the same interface (the engine is a template over them):
 //  - BinaryHeapCalendar: an indexed binary min-heap of (time, id) pairs, as in the 2006 reference code. An
 //    update sifts up or down from the particle's slot; replacing the top with a later time (the common case:
 //    the event just processed is replaced by the particle's next one) sifts down.
+//  - QuaternaryHeapCalendar: the same with four children per node: half the depth, and the four children
+//    are adjacent in memory (64 bytes), so a sift-down costs fewer cache misses for more comparisons.
 //  - TournamentCalendar: a complete binary tournament tree over the particles (DynamO's CBT): leaves are the
 //    particles, each internal node holds the winner of its two children; an update replays the matches on the
 //    leaf's path to the root. Always log2 N steps, but each is one branch-light comparison.
@@ -64,6 +66,58 @@ class BinaryHeapCalendar {
         if (!earlier(heap_[child], e)) break;
         place(k, heap_[child]);
         k = child;
+      }
+    }
+    place(k, e);
+  }
+
+ private:
+  void place(std::size_t k, const CalendarEntry& e) {
+    heap_[k] = e;
+    slot_[e.id] = std::uint32_t(k);
+  }
+  std::vector<CalendarEntry> heap_;
+  std::vector<std::uint32_t> slot_;
+};
+
+class QuaternaryHeapCalendar {
+ public:
+  void reset(std::size_t n, double time) {
+    heap_.resize(n);
+    slot_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      heap_[k] = {time, std::uint32_t(k)};
+      slot_[k] = std::uint32_t(k);
+    }
+  }
+  std::size_t size() const { return heap_.size(); }
+  std::uint32_t top() const { return heap_[0].id; }
+  double top_time() const { return heap_[0].time; }
+  double time(std::uint32_t i) const { return heap_[slot_[i]].time; }
+
+  void update(std::uint32_t i, double t) {
+    std::size_t k = slot_[i];
+    const double old = heap_[k].time;
+    const CalendarEntry e{t, i};
+    if (t < old) {
+      while (k > 0) {
+        const std::size_t parent = (k - 1) / 4;
+        if (!earlier(e, heap_[parent])) break;
+        place(k, heap_[parent]);
+        k = parent;
+      }
+    } else {
+      const std::size_t n = heap_.size();
+      while (true) {
+        const std::size_t first = 4 * k + 1;
+        if (first >= n) break;
+        std::size_t best = first;
+        const std::size_t last = first + 4 < n ? first + 4 : n;
+        for (std::size_t c = first + 1; c < last; ++c)
+          if (earlier(heap_[c], heap_[best])) best = c;
+        if (!earlier(heap_[best], e)) break;
+        place(k, heap_[best]);
+        k = best;
       }
     }
     place(k, e);

@@ -1,0 +1,635 @@
+// The definitions of Engine<Calendar>, included by engine.cpp (which instantiates it for the calendars of
+// event_calendar.hpp) and by benchmarks that instantiate it with a calendar of their own.
+#pragma once
+#include "generate/ls/engine.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "generate/ls/collision_law.hpp"
+#include "generate/ls/pair_prediction.hpp"
+
+namespace granpack::ls {
+
+// Image codes: (mx + 1) + 3 (my + 1) + 9 (mz + 1) for offsets m in {-1, 0, 1}^3 box sides.
+constexpr std::uint8_t image_code(int mx, int my, int mz) { return std::uint8_t((mx + 1) + 3 * (my + 1) + 9 * (mz + 1)); }
+inline void image_offset(std::uint8_t code, double m[3]) {
+  m[0] = double(code % 3) - 1.0;
+  m[1] = double((code / 3) % 3) - 1.0;
+  m[2] = double(code / 9) - 1.0;
+}
+constexpr std::uint8_t opposite_image(std::uint8_t code) { return std::uint8_t(26 - code); }
+
+// True when the contact time of a closing pair (b < 0, a > 0, c > 0) is certainly not below `limit`, without
+// the square root: the root c / (sqrt(b^2 - ac) - b) exceeds c / (2|b|) when ac > 0. Most candidates of a
+// prediction are rejected here (their contact is later than the best so far or than their own next event).
+inline bool cannot_beat(double a, double b, double c, double limit) {
+  return a > 0.0 && c > 0.0 && b < 0.0 && c >= -2.0 * b * limit;
+}
+
+template <class Calendar>
+Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius,
+                         double growth_rate, int cells_per_side)
+    : body_(positions.size()), event_(positions.size()), cell_(positions.size()), coord_(positions.size()),
+      original_(positions.size()), slot_(positions.size()), cells_(cells_per_side, positions.size()), r0_(radius),
+      growth_rate_(growth_rate) {
+  if (positions.size() != velocities.size() || positions.size() < 2 || positions.size() >= (1u << 31))
+    throw std::logic_error("Engine: need matching positions and velocities, 2 <= n < 2^31");
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    Body& b = body_[i];
+    for (int k = 0; k < 3; ++k) {
+      if (!(positions[i][k] >= 0.0 && positions[i][k] < 1.0)) throw std::logic_error("Engine: position outside [0,1)");
+      b.x[k] = positions[i][k];
+      b.v[k] = velocities[i][k];
+      coord_[i][k] = std::int16_t(cells_.coordinate(b.x[k]));
+    }
+    b.t = 0;
+    b.event_time = 0;
+    cell_[i] = cells_.index(coord_[i][0], coord_[i][1], coord_[i][2]);
+    original_[i] = slot_[i] = std::uint32_t(i);
+    cells_.insert(std::uint32_t(i), cell_[i]);
+  }
+}
+
+template <class Calendar>
+void Engine<Calendar>::reorder_by_cell() {
+  const std::size_t n = body_.size();
+  std::vector<std::uint32_t> start(cells_.cell_count() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++start[cell_[i] + 1];
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> order(n);  // new index -> old index
+  for (std::uint32_t i = 0; i < n; ++i) order[start[cell_[i]]++] = i;
+  std::vector<Body> body(n);
+  std::vector<std::uint32_t> cell(n), original(n);
+  std::vector<std::array<std::int16_t, 3>> coord(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    body[k] = body_[order[k]];
+    cell[k] = cell_[order[k]];
+    coord[k] = coord_[order[k]];
+    original[k] = original_[order[k]];
+    slot_[original[k]] = std::uint32_t(k);
+  }
+  if (lists_) {
+    std::vector<std::uint32_t> renumber(n);
+    for (std::uint32_t k = 0; k < n; ++k) renumber[order[k]] = k;
+    std::vector<BoundingSphere> sphere(n);
+    std::vector<ListLine> lines(list_.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t o = order[k];
+      sphere[k] = sphere_[o];
+      const std::uint32_t* from = list_of(o);
+      std::uint32_t* to = lines[0].word + k * list_stride_;
+      to[0] = from[0];
+      for (std::uint32_t q = 1; q <= from[0]; ++q) to[q] = renumber[from[q]];
+    }
+    sphere_.swap(sphere);
+    list_.swap(lines);
+  }
+  body_.swap(body);
+  cell_.swap(cell);
+  coord_.swap(coord);
+  original_.swap(original);
+  cells_.clear();
+  for (std::uint32_t k = 0; k < n; ++k) cells_.insert(k, cell_[k]);
+}
+
+template <class Calendar>
+void Engine<Calendar>::advance(std::uint32_t i) {
+  Body& b = body_[i];
+  const double dt = now_ - b.t;
+  for (int k = 0; k < 3; ++k) b.x[k] += b.v[k] * dt;
+  b.t = now_;
+}
+
+template <class Calendar>
+void Engine<Calendar>::schedule(std::uint32_t i, double t, EventKind kind, std::uint32_t partner, std::uint8_t code) {
+  event_[i] = {partner, kind, code};
+  body_[i].event_time = t;
+  calendar_.update(i, t);
+}
+
+template <class Calendar>
+double Engine<Calendar>::transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const {
+  const Body& bi = body_[i];
+  const double w = cells_.width();
+  const auto& ci = coord_[i];
+  double best = kNever;
+  for (int k = 0; k < 3; ++k) {
+    double tk;
+    if (bi.v[k] > 0) {
+      tk = (double(ci[k] + 1) * w - xi[k]) / bi.v[k];
+    } else if (bi.v[k] < 0) {
+      tk = (double(ci[k]) * w - xi[k]) / bi.v[k];
+    } else {
+      continue;
+    }
+    if (tk < best) {
+      best = tk;
+      face = std::uint8_t(2 * k + (bi.v[k] > 0 ? 1 : 0));
+    }
+  }
+  if (best < 0) best = 0;  // a centre a rounding error past its face: cross now
+  return now_ + best;
+}
+
+template <class Calendar>
+void Engine<Calendar>::steal(std::uint32_t i, std::uint32_t j, double t, std::uint8_t image) {
+  // j's old partner (if any, and not i) is left with a check at its old time.
+  PendingEvent& ej = event_[j];
+  if (ej.kind == EventKind::kCollision && ej.partner != i) event_[ej.partner].kind = EventKind::kCheck;
+  schedule(j, t, EventKind::kCollision, i, opposite_image(image));
+  schedule(i, t, EventKind::kCollision, j, image);
+}
+
+template <class Calendar>
+void Engine<Calendar>::predict_cells(std::uint32_t i) {
+  const Body& bi = body_[i];
+  const double t0 = now_;
+  const double dti = t0 - bi.t;
+  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+  const int n = cells_.per_side();
+  const auto& ci = coord_[i];
+
+  // Collisions with the particles of the 27 neighbour cells (and their images).
+  const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
+  const double rate = 2.0 * growth_rate_;
+  double best = kNever;
+  std::uint32_t partner = 0;
+  std::uint8_t image = 0;
+  bool found = false;
+  for (int dz = -1; dz <= 1; ++dz) {
+    int cz = ci[2] + dz;
+    const int mz = cz < 0 ? -1 : (cz >= n ? 1 : 0);
+    cz -= mz * n;
+    for (int dy = -1; dy <= 1; ++dy) {
+      int cy = ci[1] + dy;
+      const int my = cy < 0 ? -1 : (cy >= n ? 1 : 0);
+      cy -= my * n;
+      for (int dx = -1; dx <= 1; ++dx) {
+        int cx = ci[0] + dx;
+        const int mx = cx < 0 ? -1 : (cx >= n ? 1 : 0);
+        cx -= mx * n;
+        const std::uint32_t cell = cells_.index(cx, cy, cz);
+        const std::uint32_t* members = cells_.members(cell);
+        const std::uint32_t count = cells_.count(cell);
+        for (std::uint32_t s = 0; s < count; ++s) {
+          const std::uint32_t j = members[s];
+          if (j == i) continue;
+          const Body& bj = body_[j];
+          const double dtj = t0 - bj.t;
+          const double rx = xi[0] - (bj.x[0] + bj.v[0] * dtj + mx);
+          const double ry = xi[1] - (bj.x[1] + bj.v[1] * dtj + my);
+          const double rz = xi[2] - (bj.x[2] + bj.v[2] * dtj + mz);
+          const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
+          const double b = rx * vx + ry * vy + rz * vz - sigma * rate;
+          const double a = vx * vx + vy * vy + vz * vz - rate * rate;
+          if (b >= 0.0 && a >= 0.0) continue;  // opening for ever
+          const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
+          if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) continue;
+          const double t = t0 + first_contact_time(a, b, c);
+          if (t < best && t < bj.event_time) {
+            best = t;
+            partner = j;
+            image = image_code(mx, my, mz);
+            found = true;
+          }
+        }
+      }
+    }
+  }
+  // The transfer, computed exactly only if it may come first (a collision wins only if strictly earlier).
+  std::uint8_t face = 0;
+  const double transfer = found && !face_before(i, xi, best - t0) ? kNever : transfer_time(i, xi, face);
+  if (found && best < transfer) steal(i, partner, best, image);
+  else if (transfer < kNever) schedule(i, transfer, EventKind::kTransfer, 0, face);
+  else schedule(i, kNever, EventKind::kNone, 0, 0);
+}
+
+template <class Calendar>
+bool Engine<Calendar>::face_before(std::uint32_t i, const double xi[3], double tau) const {
+  // A face is reached within tau only if some axis's distance to it is below |v_k| tau (no divisions); a
+  // margin of 1e-12 tau keeps rounding on the safe side (then the exact time decides).
+  const Body& b = body_[i];
+  const double w = cells_.width();
+  const auto& ci = coord_[i];
+  for (int k = 0; k < 3; ++k) {
+    const double v = b.v[k];
+    const double dist = v > 0 ? double(ci[k] + 1) * w - xi[k] : xi[k] - double(ci[k]) * w;
+    if (dist <= std::abs(v) * tau * (1.0 + 1e-12)) return true;
+  }
+  return false;
+}
+
+template <class Calendar>
+bool Engine<Calendar>::exit_before(std::uint32_t i, const double xi[3], double tau) const {
+  // f(t) = |D + v t|^2 - (M - G t)^2 is negative at 0; if it is convex (|v| >= G) and still clearly negative
+  // at tau with margin left, the core stays inside on [0, tau]. Otherwise the exact time decides.
+  const Body& b = body_[i];
+  const BoundingSphere& s = sphere_[i];
+  const double g = growth_rate_;
+  const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
+  const double left = s.rho - radius() - g * tau;
+  if (!(a >= 0) || !(left > 0)) return true;
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = xi[k] - s.c[k] + b.v[k] * tau;
+    d2 += d * d;
+  }
+  return !(d2 < left * left * (1.0 - 1e-9));
+}
+
+// The nearest periodic image of a coordinate difference (valid for |d| < 1/2 after unwrapping by one box,
+// which holds for listed pairs: positions stay in [0, 1) up to round-off and pairs are closer than a cell).
+inline double nearest(double d) { return d > 0.5 ? d - 1.0 : (d < -0.5 ? d + 1.0 : d); }
+inline int image_of(double d) { return d > 0.5 ? 1 : (d < -0.5 ? -1 : 0); }
+
+template <class Calendar>
+double Engine<Calendar>::exit_time(std::uint32_t i, const double xi[3]) const {
+  // The core (centre x(t), radius r(t)) leaves the bounding sphere when |x - c| = rho - r(t): with
+  // D = x - c, M = rho - r now, |D + v tau| = M - G tau, a quadratic with f(0) = |D|^2 - M^2 <= 0.
+  const Body& b = body_[i];
+  const BoundingSphere& s = sphere_[i];
+  const double g = growth_rate_;
+  const double d[3] = {xi[0] - s.c[0], xi[1] - s.c[1], xi[2] - s.c[2]};
+  const double m = s.rho - radius();
+  const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
+  const double q = d[0] * b.v[0] + d[1] * b.v[1] + d[2] * b.v[2] + m * g;
+  const double c = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - m * m;
+  if (!(m > 0) || c >= 0) return now_;  // at the boundary already: rebuild now
+  double tau;
+  if (q > 0) tau = -c / (q + std::sqrt(std::max(0.0, q * q - a * c)));
+  else if (a > 0) tau = (std::sqrt(q * q - a * c) - q) / a;
+  else tau = g > 0 ? m / g : kNever;
+  if (g > 0 && tau > m / g) tau = m / g;  // the skin is used up by growth alone by then
+  return now_ + tau * (1.0 - 1e-9);      // a hair early: an early rebuild is harmless, a late one is not
+}
+
+template <class Calendar>
+void Engine<Calendar>::predict_listed(std::uint32_t i) {
+  const Body& bi = body_[i];
+  const double t0 = now_;
+  const double dti = t0 - bi.t;
+  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+  const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
+  const double rate = 2.0 * growth_rate_;
+  double best = kNever;
+  std::uint32_t partner = 0;
+  std::uint8_t image = 0;
+  bool found = false;
+  const std::uint32_t* list = list_of(i) + 1;
+  const std::uint32_t count = list[-1];
+  // The neighbours' lines are the latency of this loop: ask for all of them at once.
+  for (std::uint32_t s = 0; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
+  for (std::uint32_t s = 0; s < count; ++s) {
+    const std::uint32_t j = list[s];
+    const Body& bj = body_[j];
+    const double dtj = t0 - bj.t;
+    const double rx = nearest(xi[0] - (bj.x[0] + bj.v[0] * dtj));
+    const double ry = nearest(xi[1] - (bj.x[1] + bj.v[1] * dtj));
+    const double rz = nearest(xi[2] - (bj.x[2] + bj.v[2] * dtj));
+    const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
+    const double b = rx * vx + ry * vy + rz * vz - sigma * rate;
+    const double a = vx * vx + vy * vy + vz * vz - rate * rate;
+    if (b >= 0.0 && a >= 0.0) continue;
+    const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
+    if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) continue;
+    const double t = t0 + first_contact_time(a, b, c);
+    if (t < best && t < bj.event_time) {
+      best = t;
+      partner = j;
+      found = true;
+    }
+  }
+  // Transfer and exit, computed exactly only if they may come before the collision found.
+  std::uint8_t face = 0;
+  const double transfer = found && !face_before(i, xi, best - t0) ? kNever : transfer_time(i, xi, face);
+  const double exit = found && !exit_before(i, xi, best - t0) ? kNever : exit_time(i, xi);
+  if (found && !(best < transfer && best < exit)) found = false;
+  if (found) {
+    // The image that brings the partner next to i, for process_collision.
+    const Body& bj = body_[partner];
+    const double dtj = t0 - bj.t;
+    double m[3];
+    for (int k = 0; k < 3; ++k) m[k] = image_of(xi[k] - (bj.x[k] + bj.v[k] * dtj));
+    image = image_code(int(m[0]), int(m[1]), int(m[2]));
+    steal(i, partner, best, image);
+  } else if (exit < transfer) {
+    schedule(i, exit, EventKind::kExit, 0, 0);
+  } else if (transfer < kNever) {
+    schedule(i, transfer, EventKind::kTransfer, 0, face);
+  } else {
+    schedule(i, kNever, EventKind::kNone, 0, 0);
+  }
+}
+
+template <class Calendar>
+double Engine<Calendar>::skin() const {
+  return (cells_.width() - 2.0 * radius()) / 3.0 * (1.0 - 1e-9);
+}
+
+template <class Calendar>
+void Engine<Calendar>::grow_lists() {
+  const std::uint32_t bigger = list_stride_ * 2;
+  std::vector<ListLine> lines(body_.size() * bigger / 16);
+  for (std::uint32_t i = 0; i < body_.size(); ++i) {
+    const std::uint32_t* from = list_of(i);
+    std::uint32_t* to = lines[0].word + std::size_t(i) * bigger;
+    for (std::uint32_t q = 0; q <= from[0]; ++q) to[q] = from[q];
+  }
+  list_.swap(lines);
+  list_stride_ = bigger;
+}
+
+template <class Calendar>
+void Engine<Calendar>::list_add(std::uint32_t i, std::uint32_t j) {
+  if (list_of(i)[0] == list_stride_ - 1) grow_lists();
+  std::uint32_t* l = list_of(i);
+  l[++l[0]] = j;
+}
+
+template <class Calendar>
+void Engine<Calendar>::list_remove(std::uint32_t i, std::uint32_t j) {
+  std::uint32_t* l = list_of(i);
+  const std::uint32_t count = l[0];
+  for (std::uint32_t k = 1; k <= count; ++k)
+    if (l[k] == j) {
+      l[k] = l[count];
+      --l[0];
+      return;
+    }
+  throw std::logic_error("Engine: neighbour lists out of sync");
+}
+
+template <class Calendar>
+void Engine<Calendar>::rebuild_list(std::uint32_t i) {
+  std::uint32_t* old = list_of(i);
+  for (std::uint32_t k = 1; k <= old[0]; ++k) list_remove(old[k], i);
+  old[0] = 0;
+  advance(i);
+  BoundingSphere& si = sphere_[i];
+  for (int k = 0; k < 3; ++k) si.c[k] = body_[i].x[k];
+  si.rho = radius() + skin();
+  const int n = cells_.per_side();
+  const auto& ci = coord_[i];
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::uint32_t cell =
+            cells_.index((ci[0] + dx + n) % n, (ci[1] + dy + n) % n, (ci[2] + dz + n) % n);
+        const std::uint32_t* members = cells_.members(cell);
+        for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+          const std::uint32_t j = members[s];
+          if (j == i) continue;
+          const BoundingSphere& sj = sphere_[j];
+          double d2 = 0;
+          for (int k = 0; k < 3; ++k) {
+            const double d = nearest(si.c[k] - sj.c[k]);
+            d2 += d * d;
+          }
+          const double reach = (si.rho + sj.rho) * (1.0 + 1e-12);
+          if (d2 < reach * reach) {
+            list_add(i, j);
+            list_add(j, i);
+          }
+        }
+      }
+  ++counters_.list_rebuilds;
+}
+
+template <class Calendar>
+bool Engine<Calendar>::use_neighbour_lists() {
+  if (cells_.per_side() < 3 || !(skin() > 1e-3 * cells_.width())) return false;
+  const std::size_t n = body_.size();
+  sphere_.resize(n);
+  list_.assign(n * list_stride_ / 16, ListLine{});
+  const double rho = radius() + skin();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    advance(i);
+    for (int k = 0; k < 3; ++k) sphere_[i].c[k] = body_[i].x[k];
+    sphere_[i].rho = rho;
+  }
+  // Every pair once (j > i): each cell pair within reach is met once per image, and with >= 3 cells per side
+  // the nearest image is the only one within reach.
+  const int nc = cells_.per_side();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const auto& ci = coord_[i];
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::uint32_t cell =
+              cells_.index((ci[0] + dx + nc) % nc, (ci[1] + dy + nc) % nc, (ci[2] + dz + nc) % nc);
+          for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+            const std::uint32_t j = cells_.members(cell)[s];
+            if (j <= i) continue;
+            double d2 = 0;
+            for (int k = 0; k < 3; ++k) {
+              const double d = nearest(sphere_[i].c[k] - sphere_[j].c[k]);
+              d2 += d * d;
+            }
+            const double reach = 2.0 * rho * (1.0 + 1e-12);
+            if (d2 < reach * reach) {
+              list_add(i, j);
+              list_add(j, i);
+            }
+          }
+        }
+  }
+  lists_ = true;
+  return true;
+}
+
+template <class Calendar>
+void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
+  const std::uint32_t j = event_[i].partner;
+  double m[3];
+  image_offset(event_[i].code, m);
+  advance(i);
+  advance(j);
+  Body& bi = body_[i];
+  Body& bj = body_[j];
+  double r[3];
+  for (int k = 0; k < 3; ++k) r[k] = bi.x[k] - (bj.x[k] + m[k]);
+  const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double sigma = 2.0 * radius();
+  // A processed collision is at contact to round-off (or inside it by round-off, when resolved at once);
+  // anything else is a bookkeeping defect, and continuing would hide it.
+  if (!(dist < sigma * (1 + 1e-9) && dist > sigma * (1 - 1e-6)))
+    throw std::logic_error("Engine: collision processed away from contact");
+  double nrm[3];
+  for (int k = 0; k < 3; ++k) nrm[k] = r[k] / dist;
+  const double w = (bi.v[0] - bj.v[0]) * nrm[0] + (bi.v[1] - bj.v[1]) * nrm[1] + (bi.v[2] - bj.v[2]) * nrm[2];
+  const CollisionOutcome out = collision_outcome(w, dist, sigma, growth_rate_);
+  for (int k = 0; k < 3; ++k) {
+    bi.v[k] += out.impulse * nrm[k];
+    bj.v[k] -= out.impulse * nrm[k];
+  }
+  report.virial += out.virial * dist;
+  report.approach += out.virial;
+  ++report.collisions;
+  ++counters_.collisions;
+  if (out.recovered) ++counters_.recoveries;
+  // The partner's pending event is now a check at this instant (so i cannot pick it again now); both
+  // re-predict, i first, as in the reference.
+  event_[j].kind = EventKind::kCheck;
+  predict(i);
+  predict(j);
+}
+
+template <class Calendar>
+void Engine<Calendar>::process_transfer(std::uint32_t i) {
+  advance(i);
+  const int axis = event_[i].code / 2;
+  const bool up = event_[i].code % 2 == 1;
+  const int n = cells_.per_side();
+  int c = coord_[i][axis] + (up ? 1 : -1);
+  if (c == n || c < 0) {
+    const double shift = c == n ? -1.0 : 1.0;
+    c = c == n ? 0 : n - 1;
+    body_[i].x[axis] += shift;
+    if (lists_) sphere_[i].c[axis] += shift;
+  }
+  cells_.remove(i, cell_[i]);
+  coord_[i][axis] = std::int16_t(c);
+  cell_[i] = cells_.index(coord_[i][0], coord_[i][1], coord_[i][2]);
+  cells_.insert(i, cell_[i]);
+  ++counters_.transfers;
+  predict(i);
+}
+
+template <class Calendar>
+CycleReport Engine<Calendar>::run(std::uint64_t max_events, double horizon) {
+  CycleReport report;
+  const double start = now_;
+  const std::uint64_t events0 = counters_.events();
+  while (counters_.events() - events0 < max_events) {
+    const std::uint32_t i = calendar_.top();
+    const double t = calendar_.top_time();
+    if (t > horizon) {
+      now_ = horizon;
+      report.reached_horizon = true;
+      break;
+    }
+    if (event_[i].kind == EventKind::kNone) {
+      report.exhausted = true;
+      break;
+    }
+    now_ = t;
+    switch (event_[i].kind) {
+      case EventKind::kCollision: process_collision(i, report); break;
+      case EventKind::kTransfer: process_transfer(i); break;
+      case EventKind::kCheck:
+        ++counters_.orphan_checks;
+        predict(i);
+        break;
+      case EventKind::kExit:
+        rebuild_list(i);
+        predict(i);
+        break;
+      case EventKind::kNone: break;
+    }
+  }
+  report.duration = now_ - start;
+  report.events = counters_.events() - events0;
+  return report;
+}
+
+template <class Calendar>
+void Engine<Calendar>::synchronize() {
+  synchronize(r0_ + growth_rate_ * now_);
+}
+
+template <class Calendar>
+void Engine<Calendar>::synchronize(double exact_radius) {
+  for (std::uint32_t i = 0; i < body_.size(); ++i) {
+    advance(i);
+    body_[i].t = 0;
+  }
+  r0_ = exact_radius;
+  now_ = 0;
+}
+
+template <class Calendar>
+void Engine<Calendar>::scale_velocities(double factor) {
+  for (auto& b : body_)
+    for (int k = 0; k < 3; ++k) b.v[k] *= factor;
+}
+
+template <class Calendar>
+void Engine<Calendar>::predict_all() {
+  // As after the reference's synchronisation: everyone holds a check at now, processed in index order, so
+  // each pair is first examined by its later particle.
+  reorder_by_cell();
+  for (std::uint32_t i = 0; i < body_.size(); ++i) {
+    event_[i] = {0, EventKind::kCheck, 0};
+    body_[i].event_time = now_;
+  }
+  calendar_.reset(body_.size(), now_);
+  for (std::uint32_t i = 0; i < body_.size(); ++i) predict(i);
+  counters_.resync_checks += body_.size();
+}
+
+template <class Calendar>
+double Engine<Calendar>::mean_square_speed() const {
+  double s = 0;
+  for (const auto& b : body_) s += b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2];
+  return s / double(body_.size());
+}
+
+template <class Calendar>
+Vec3 Engine<Calendar>::momentum() const {
+  Vec3 p = Vec3::Zero();
+  for (const auto& b : body_) p += Vec3(b.v[0], b.v[1], b.v[2]);
+  return p;
+}
+
+template <class Calendar>
+Vec3 Engine<Calendar>::position(std::size_t i) const {
+  const Body& b = body_[slot_[i]];
+  Vec3 x;
+  for (int k = 0; k < 3; ++k) {
+    double y = b.x[k] + b.v[k] * (now_ - b.t);
+    y -= std::floor(y);
+    if (y >= 1.0) y = 0.0;
+    x[k] = y;
+  }
+  return x;
+}
+
+template <class Calendar>
+double Engine<Calendar>::min_distance() const {
+  const int n = cells_.per_side();
+  double best2 = kNever;
+  for (std::uint32_t i = 0; i < body_.size(); ++i) {
+    const Body& bi = body_[i];
+    const double dti = now_ - bi.t;
+    const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+    const auto& ci = coord_[i];
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
+          double m[3];
+          for (int k = 0; k < 3; ++k) {
+            m[k] = c[k] < 0 ? -1.0 : (c[k] >= n ? 1.0 : 0.0);
+            c[k] -= int(m[k]) * n;
+          }
+          const std::uint32_t cell = cells_.index(c[0], c[1], c[2]);
+          for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+            const std::uint32_t j = cells_.members(cell)[s];
+            if (j == i) continue;
+            const Body& bj = body_[j];
+            const double dtj = now_ - bj.t;
+            double d2 = 0;
+            for (int k = 0; k < 3; ++k) {
+              const double d = xi[k] - (bj.x[k] + bj.v[k] * dtj + m[k]);
+              d2 += d * d;
+            }
+            if (d2 < best2) best2 = d2;
+          }
+        }
+  }
+  return std::sqrt(best2);
+}
+
+
+}  // namespace granpack::ls
