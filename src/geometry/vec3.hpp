@@ -2,6 +2,7 @@
 // is the N x 3 float64 array that HDF5 stores.
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 #include <vector>
 
 namespace granpack {
