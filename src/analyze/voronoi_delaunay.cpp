@@ -1,0 +1,122 @@
+#include "analyze/voronoi_delaunay.hpp"
+
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <algorithm>
+
+namespace granpack::voronoi_detail {
+
+namespace {
+
+using Exact = CGAL::Simple_cartesian<CGAL::Exact_rational>;
+
+Vec3 exact_circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3) {
+  auto e = [](const Point& p) { return Exact::Point_3(p.x(), p.y(), p.z()); };  // doubles convert exactly
+  const Exact::Point_3 c = CGAL::circumcenter(e(p0), e(p1), e(p2), e(p3));
+  return {CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z())};
+}
+
+// Vertices of the facet opposite vertex i of a cell (v0, v1, v2, v3), ordered (a, b, x) so that
+// orientation(a, b, x, v_i) is positive, as CGAL cells are positively oriented (even permutations of 0123).
+constexpr int kFacet[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
+
+}  // namespace
+
+Vec3 circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3, bool& exact) {
+  const Vec3 o = to_vec(p0);
+  // Differences of doubles are correctly rounded: relative error below 2^-53 whatever the coordinates' size.
+  const Vec3 a = to_vec(p1) - o, b = to_vec(p2) - o, c = to_vec(p3) - o;
+  const Vec3 bc = b.cross(c), ca = c.cross(a), ab = a.cross(b);
+  const double det = a.dot(bc);
+  const double a2 = a.squaredNorm(), b2 = b.squaredNorm(), c2 = c.squaredNorm();
+  const double size = std::sqrt(a2 * b2 * c2);
+  if (det > size / kFlatness) {
+    exact = false;
+    return o + (a2 * bc + b2 * ca + c2 * ab) / (2.0 * det);
+  }
+  exact = true;
+  return exact_circumcentre(p0, p1, p2, p3);
+}
+
+Circumcentres number_cells(Delaunay& dt, const std::vector<std::uint8_t>& wanted) {
+  Circumcentres out;
+  out.centre.reserve(dt.number_of_cells());
+  const auto infinite = dt.infinite_vertex();
+  for (auto c : dt.all_cell_handles()) {
+    c->info() = kNone;
+    const auto v0 = c->vertex(0), v1 = c->vertex(1), v2 = c->vertex(2), v3 = c->vertex(3);
+    if (v0 == infinite || v1 == infinite || v2 == infinite || v3 == infinite) continue;
+    ++out.finite;
+    if (!(wanted[v0->info()] | wanted[v1->info()] | wanted[v2->info()] | wanted[v3->info()])) continue;
+    bool exact;
+    c->info() = static_cast<std::uint32_t>(out.centre.size());
+    out.centre.push_back(circumcentre(v0->point(), v1->point(), v2->point(), v3->point(), exact));
+    out.exact += exact;
+  }
+  return out;
+}
+
+std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt, const std::vector<Delaunay::Vertex_handle>& new_vertices,
+                                                    const std::vector<std::uint8_t>& wanted, Circumcentres& cells) {
+  std::vector<Delaunay::Cell_handle> around, fresh;
+  for (auto v : new_vertices) dt.incident_cells(v, std::back_inserter(around));
+  // A cell around two new vertices is listed twice: mark before numbering.
+  for (auto c : around) c->info() = kNone;
+  for (auto c : around) {
+    if (c->info() != kNone || dt.is_infinite(c)) continue;
+    const auto v0 = c->vertex(0), v1 = c->vertex(1), v2 = c->vertex(2), v3 = c->vertex(3);
+    if (!(wanted[v0->info()] | wanted[v1->info()] | wanted[v2->info()] | wanted[v3->info()])) continue;
+    bool exact;
+    c->info() = static_cast<std::uint32_t>(cells.centre.size());
+    cells.centre.push_back(circumcentre(v0->point(), v1->point(), v2->point(), v3->point(), exact));
+    cells.exact += exact;
+    fresh.push_back(c);
+  }
+  return fresh;
+}
+
+double accumulate_volumes(const Delaunay& dt, const Circumcentres& cells, const std::vector<std::uint8_t>& wanted,
+                          std::vector<double>& volume) {
+  double min_d2 = std::numeric_limits<double>::infinity();
+  for (auto t : dt.finite_cell_handles()) {
+    const std::uint32_t it = t->info();
+    if (it == kNone) continue;
+    std::uint32_t id[4];
+    bool want[4];
+    Vec3 p[4];
+    for (int k = 0; k < 4; ++k) {
+      const auto v = t->vertex(k);
+      id[k] = v->info();
+      want[k] = wanted[id[k]] != 0;
+      p[k] = to_vec(v->point());
+    }
+    const Vec3& ct = cells.centre[it];
+    for (int i = 0; i < 4; ++i) {
+      // Each facet once, from the cell with the smaller number. A facet touching a wanted vertex has both
+      // cells numbered (both touch that vertex, and neither is infinite: wanted vertices are interior).
+      const std::uint32_t in = t->neighbor(i)->info();
+      if (in == kNone || in < it) continue;
+      const int* f = kFacet[i];
+      if (!(want[f[0]] || want[f[1]] || want[f[2]])) continue;
+      // orientation(a, b, x, cell t's own vertex i) > 0, so around each edge a -> b of the facet the
+      // neighbour's circumcentre comes first counterclockwise.
+      const Vec3& cn = cells.centre[in];
+      const Vec3 delta = ct - cn;
+      for (int k = 0; k < 3; ++k) {
+        const int a = f[k], b = f[k == 2 ? 0 : k + 1];
+        if (!(want[a] || want[b])) continue;
+        const Vec3 e = p[b] - p[a];
+        const Vec3 m = 0.5 * (p[a] + p[b]);
+        // det(e, cn - m, ct - m) = det(e, cn - m, ct - cn)
+        const double pyramid = e.dot((cn - m).cross(delta)) * (1.0 / 12.0);
+        if (want[a]) volume[id[a]] += pyramid;
+        if (want[b]) volume[id[b]] += pyramid;
+        min_d2 = std::min(min_d2, e.squaredNorm());
+      }
+    }
+  }
+  return min_d2;
+}
+
+}  // namespace granpack::voronoi_detail

@@ -1,0 +1,75 @@
+// The Delaunay side of the Voronoi engine, shared by the periodic and bounded drivers (internal to analyze/).
+//
+// Combinatorics: CGAL's Delaunay_triangulation_3 over Epick, whose filtered predicates are exact, with
+// symbolic perturbation for cospherical points (exact lattices): the triangulation is a valid Delaunay
+// triangulation of the input doubles, whatever their degeneracy.
+//
+// Geometry: a grain's Voronoi cell is the union of pyramids from the grain over its faces; the face dual to
+// Delaunay edge (a, b) is the polygon of the circumcentres of the tetrahedra around the edge, in the bisector
+// plane, at height |b - a|/2 from both a and b. Fanning each face from the edge midpoint m gives one signed
+// pyramid per Delaunay facet (a, b, x) and edge of it: det(b - a, c' - m, c - m) / 12, with c, c' the
+// circumcentres of the facet's two tetrahedra in the order that turns counterclockwise around b - a, and it
+// counts for both a and b. Signed terms are exact whether or not m lies inside the face (non-Gabriel edges),
+// and a degenerate face (cospherical tetrahedra sharing a circumcentre) contributes zero, as it should.
+// Every difference is taken between nearby points, so relative accuracy is set by the cell size, not by the
+// coordinates' magnitude.
+//
+// Circumcentres are computed in floating point relative to a vertex when the tetrahedron is well shaped and
+// in exact rationals (then rounded) when it is flat: the floating-point error grows like
+// |a||b||c| / det(a, b, c) (edges a, b, c from one vertex), which is unbounded for the slivers that jittered
+// lattices produce; above kFlatness we switch.
+#pragma once
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "geometry/vec3.hpp"
+
+namespace granpack::voronoi_detail {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+// |a||b||c| / det(a, b, c) above which a circumcentre is computed exactly. A regular tetrahedron has sqrt 2;
+// at 1e3 the floating-point error is below ~1e-12 of the edge length (a few ulps times the ratio).
+constexpr double kFlatness = 1e3;
+
+inline Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
+
+// The circumcentre of a positively oriented tetrahedron; `exact` is set when rationals were needed.
+Vec3 circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3, bool& exact);
+
+struct Circumcentres {
+  std::vector<Vec3> centre;  // indexed by cell->info()
+  std::size_t exact = 0;     // how many needed exact arithmetic
+  std::size_t finite = 0;    // finite tetrahedra in the triangulation
+};
+
+// wanted[info] says which vertices need their cell. Numbers the finite tetrahedra touching a wanted vertex
+// (cell->info() = index into centre; kNone for every other cell, infinite ones included) and computes their
+// circumcentres.
+Circumcentres number_cells(Delaunay& dt, const std::vector<std::uint8_t>& wanted);
+
+// After inserting new_vertices: numbers (appending to cells) the tetrahedra around them, which are all the
+// tetrahedra created since number_cells; the others kept their numbers. Returns the newly numbered ones.
+std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt, const std::vector<Delaunay::Vertex_handle>& new_vertices,
+                                                    const std::vector<std::uint8_t>& wanted, Circumcentres& cells);
+
+// Adds the Voronoi volume of every wanted vertex to volume[info] (volume sized to wanted, zeroed by the
+// caller); cells must come from number_cells with the same wanted, and no wanted vertex may lie on the convex
+// hull. Returns the squared length of the shortest Delaunay edge with a wanted end.
+double accumulate_volumes(const Delaunay& dt, const Circumcentres& cells, const std::vector<std::uint8_t>& wanted,
+                          std::vector<double>& volume);
+
+}  // namespace granpack::voronoi_detail
