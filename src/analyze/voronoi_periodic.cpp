@@ -59,12 +59,11 @@ class Attempt {
   bool certify() {
     if (real_on_hull()) return false;
     cells_ = number_cells(dt_, wanted_);
-    std::vector<Delaunay::Cell_handle> check;
-    for (auto t : dt_.finite_cell_handles())
-      if (t->info() != kNone) check.push_back(t);
-    for (;;) {
+    std::vector<Delaunay::Cell_handle> check;  // after fix-ups: the new tetrahedra; at first: all of them
+    for (bool first = true;; first = false) {
       std::vector<PeriodicImage> missing;
-      if (!find_missing(check, missing)) return false;
+      const bool ok = first ? find_missing(dt_.finite_cell_handles(), missing) : find_missing(check, missing);
+      if (!ok) return false;
       if (missing.empty()) return true;
       std::vector<Delaunay::Vertex_handle> added;
       Delaunay::Cell_handle hint;
@@ -100,9 +99,10 @@ class Attempt {
     return dt_.dimension() < 3;
   }
 
-  // Appends to `missing` the absent images inside the spheres of `cells` (each once, and only those not
-  // already inserted). False if a sphere is too large to search (reaches half the box).
-  bool find_missing(const std::vector<Delaunay::Cell_handle>& cells, std::vector<PeriodicImage>& missing) {
+  // Appends to `missing` the absent images inside the spheres of the numbered tetrahedra among `cells`
+  // (each image once, and only those not already inserted). False if a sphere is too large to search (reaches half the box).
+  template <class Cells>
+  bool find_missing(const Cells& cells, std::vector<PeriodicImage>& missing) {
     const double L = ghosts_.box(), w = ghosts_.width();
     // Slack for the floating-point circumcentre (error below ~1e-12 of the cell size: voronoi_delaunay.hpp).
     const double tol = 1e-9 * (L + w);
@@ -113,6 +113,7 @@ class Attempt {
     std::vector<Ball> outside;
     double reach_max = 0;
     for (auto t : cells) {
+      if (t->info() == kNone) continue;
       const Vec3& c = cells_.centre[t->info()];
       const double r = (to_vec(t->vertex(0)->point()) - c).norm();
       bool inside = true;
