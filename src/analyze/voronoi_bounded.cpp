@@ -31,9 +31,9 @@ VoronoiCells voronoi_bounded(const Points& x, const std::vector<bool>& wanted_in
     std::fill(wanted.begin(), wanted.end(), 0);  // flat sample: no bounded cell at all
   }
   VoronoiCells out;
-  const Circumcentres cells = number_cells(dt, wanted);
+  const CellCounts cells = number_cells(dt, wanted);
   out.volume.assign(n, 0.0);
-  accumulate_volumes(dt, cells, wanted, out.volume);
+  accumulate_volumes(dt, wanted, out.volume);
   out.has_cell.assign(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     out.has_cell[i] = wanted[i];

@@ -39,48 +39,47 @@ Vec3 circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point
   return exact_circumcentre(p0, p1, p2, p3);
 }
 
-Circumcentres number_cells(Delaunay& dt, const std::vector<std::uint8_t>& wanted) {
-  Circumcentres out;
-  out.centre.reserve(dt.number_of_cells());
+CellCounts number_cells(Delaunay& dt, const std::vector<std::uint8_t>& wanted) {
+  CellCounts counts;
   const auto infinite = dt.infinite_vertex();
   for (auto c : dt.all_cell_handles()) {
-    c->info() = kNone;
+    CellData& d = c->info();
+    d.number = kNone;
     const auto v0 = c->vertex(0), v1 = c->vertex(1), v2 = c->vertex(2), v3 = c->vertex(3);
     if (v0 == infinite || v1 == infinite || v2 == infinite || v3 == infinite) continue;
-    ++out.finite;
+    ++counts.finite;
     if (!(wanted[v0->info()] | wanted[v1->info()] | wanted[v2->info()] | wanted[v3->info()])) continue;
     bool exact;
-    c->info() = static_cast<std::uint32_t>(out.centre.size());
-    out.centre.push_back(circumcentre(v0->point(), v1->point(), v2->point(), v3->point(), exact));
-    out.exact += exact;
+    d.centre = circumcentre(v0->point(), v1->point(), v2->point(), v3->point(), exact);
+    d.number = counts.numbered++;
+    counts.exact += exact;
   }
-  return out;
+  return counts;
 }
 
 std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt, const std::vector<Delaunay::Vertex_handle>& new_vertices,
-                                                    const std::vector<std::uint8_t>& wanted, Circumcentres& cells) {
+                                                    const std::vector<std::uint8_t>& wanted, CellCounts& counts) {
   std::vector<Delaunay::Cell_handle> around, fresh;
   for (auto v : new_vertices) dt.incident_cells(v, std::back_inserter(around));
-  // A cell around two new vertices is listed twice: mark before numbering.
-  for (auto c : around) c->info() = kNone;
+  // A cell around two new vertices is listed twice: reset all, then number each once.
+  for (auto c : around) c->info().number = kNone;
   for (auto c : around) {
-    if (c->info() != kNone || dt.is_infinite(c)) continue;
+    if (c->info().number != kNone || dt.is_infinite(c)) continue;
     const auto v0 = c->vertex(0), v1 = c->vertex(1), v2 = c->vertex(2), v3 = c->vertex(3);
     if (!(wanted[v0->info()] | wanted[v1->info()] | wanted[v2->info()] | wanted[v3->info()])) continue;
     bool exact;
-    c->info() = static_cast<std::uint32_t>(cells.centre.size());
-    cells.centre.push_back(circumcentre(v0->point(), v1->point(), v2->point(), v3->point(), exact));
-    cells.exact += exact;
+    c->info().centre = circumcentre(v0->point(), v1->point(), v2->point(), v3->point(), exact);
+    c->info().number = counts.numbered++;
+    counts.exact += exact;
     fresh.push_back(c);
   }
   return fresh;
 }
 
-double accumulate_volumes(const Delaunay& dt, const Circumcentres& cells, const std::vector<std::uint8_t>& wanted,
-                          std::vector<double>& volume) {
+double accumulate_volumes(const Delaunay& dt, const std::vector<std::uint8_t>& wanted, std::vector<double>& volume) {
   double min_d2 = std::numeric_limits<double>::infinity();
   for (auto t : dt.finite_cell_handles()) {
-    const std::uint32_t it = t->info();
+    const std::uint32_t it = t->info().number;
     if (it == kNone) continue;
     std::uint32_t id[4];
     bool want[4];
@@ -91,17 +90,17 @@ double accumulate_volumes(const Delaunay& dt, const Circumcentres& cells, const 
       want[k] = wanted[id[k]] != 0;
       p[k] = to_vec(v->point());
     }
-    const Vec3& ct = cells.centre[it];
+    const Vec3& ct = t->info().centre;
     for (int i = 0; i < 4; ++i) {
       // Each facet once, from the cell with the smaller number. A facet touching a wanted vertex has both
       // cells numbered (both touch that vertex, and neither is infinite: wanted vertices are interior).
-      const std::uint32_t in = t->neighbor(i)->info();
-      if (in == kNone || in < it) continue;
+      const CellData& nd = t->neighbor(i)->info();
+      if (nd.number == kNone || nd.number < it) continue;
       const int* f = kFacet[i];
       if (!(want[f[0]] || want[f[1]] || want[f[2]])) continue;
       // orientation(a, b, x, cell t's own vertex i) > 0, so around each edge a -> b of the facet the
       // neighbour's circumcentre comes first counterclockwise.
-      const Vec3& cn = cells.centre[in];
+      const Vec3& cn = nd.centre;
       const Vec3 delta = ct - cn;
       for (int k = 0; k < 3; ++k) {
         const int a = f[k], b = f[k == 2 ? 0 : k + 1];

@@ -35,12 +35,21 @@ namespace granpack::voronoi_detail {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
-using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;
-using Cb = CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+// What a tetrahedron carries: its circumcentre, kept in the cell itself because the volume sum reads it
+// from the neighbour it is already visiting (a separate array would cost a second cache miss per facet),
+// and its number, which orders each facet's two cells so that a facet is counted once, reproducibly.
+// Cells are created with number kNone, so tetrahedra made by later insertions start unnumbered.
+struct CellData {
+  Vec3 centre;
+  std::uint32_t number = kNone;  // kNone: touches no wanted vertex, or infinite
+};
+
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;  // info: the point's index
+using Cb = CGAL::Triangulation_cell_base_with_info_3<CellData, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
-
-constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // |a||b||c| / det(a, b, c) above which a circumcentre is computed exactly. A regular tetrahedron has sqrt 2;
 // at 1e3 the floating-point error is below ~1e-12 of the edge length (a few ulps times the ratio).
 constexpr double kFlatness = 1e3;
@@ -50,26 +59,24 @@ inline Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 // The circumcentre of a positively oriented tetrahedron; `exact` is set when rationals were needed.
 Vec3 circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3, bool& exact);
 
-struct Circumcentres {
-  std::vector<Vec3> centre;  // indexed by cell->info()
-  std::size_t exact = 0;     // how many needed exact arithmetic
-  std::size_t finite = 0;    // finite tetrahedra in the triangulation
+struct CellCounts {
+  std::uint32_t numbered = 0;  // tetrahedra numbered so far (the next number)
+  std::size_t exact = 0;       // circumcentres that needed exact arithmetic
+  std::size_t finite = 0;      // finite tetrahedra when number_cells ran
 };
 
 // wanted[info] says which vertices need their cell. Numbers the finite tetrahedra touching a wanted vertex
-// (cell->info() = index into centre; kNone for every other cell, infinite ones included) and computes their
-// circumcentres.
-Circumcentres number_cells(Delaunay& dt, const std::vector<std::uint8_t>& wanted);
+// and computes their circumcentres; every other cell (infinite ones included) gets number kNone.
+CellCounts number_cells(Delaunay& dt, const std::vector<std::uint8_t>& wanted);
 
-// After inserting new_vertices: numbers (appending to cells) the tetrahedra around them, which are all the
-// tetrahedra created since number_cells; the others kept their numbers. Returns the newly numbered ones.
+// After inserting new_vertices: numbers the tetrahedra around them, which are all the tetrahedra created
+// since number_cells (the others kept their numbers and centres). Returns the newly numbered ones.
 std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt, const std::vector<Delaunay::Vertex_handle>& new_vertices,
-                                                    const std::vector<std::uint8_t>& wanted, Circumcentres& cells);
+                                                    const std::vector<std::uint8_t>& wanted, CellCounts& counts);
 
-// Adds the Voronoi volume of every wanted vertex to volume[info] (volume sized to wanted, zeroed by the
-// caller); cells must come from number_cells with the same wanted, and no wanted vertex may lie on the convex
-// hull. Returns the squared length of the shortest Delaunay edge with a wanted end.
-double accumulate_volumes(const Delaunay& dt, const Circumcentres& cells, const std::vector<std::uint8_t>& wanted,
-                          std::vector<double>& volume);
+// Adds the Voronoi volume of every wanted vertex to volume[info] (volume zeroed by the caller, and as long
+// as the largest wanted info); cells numbered as above, and no wanted vertex on the convex hull. Returns
+// the squared length of the shortest Delaunay edge with a wanted end.
+double accumulate_volumes(const Delaunay& dt, const std::vector<std::uint8_t>& wanted, std::vector<double>& volume);
 
 }  // namespace granpack::voronoi_detail

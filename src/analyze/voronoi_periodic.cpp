@@ -81,7 +81,7 @@ class Attempt {
 
   void fill(VoronoiCells& out) {
     out.volume.assign(n_, 0.0);
-    out.min_distance = std::sqrt(accumulate_volumes(dt_, cells_, wanted_, out.volume));
+    out.min_distance = std::sqrt(accumulate_volumes(dt_, wanted_, out.volume));
     out.has_cell.assign(n_, 1);
     out.ghosts = dt_.number_of_vertices() - n_;
     out.fixup_images = fixups_;
@@ -113,8 +113,8 @@ class Attempt {
     std::vector<Ball> outside;
     double reach_max = 0;
     for (auto t : cells) {
-      if (t->info() == kNone) continue;
-      const Vec3& c = cells_.centre[t->info()];
+      if (t->info().number == kNone) continue;
+      const Vec3& c = t->info().centre;
       const double r = (to_vec(t->vertex(0)->point()) - c).norm();
       bool inside = true;
       for (int k = 0; k < 3; ++k) inside = inside && c[k] - r > -w + tol && c[k] + r < L + w - tol;
@@ -145,7 +145,7 @@ class Attempt {
   PeriodicGhosts ghosts_;
   Delaunay dt_;
   std::vector<std::uint8_t> wanted_;  // by vertex info: the real points
-  Circumcentres cells_;
+  CellCounts cells_;
   double spacing_;
   std::unique_ptr<PeriodicImageSearch> search_;
   std::unordered_set<std::uint64_t> inserted_;  // fix-up images (outside the region)
