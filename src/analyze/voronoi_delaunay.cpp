@@ -78,7 +78,15 @@ std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt, const std::vec
 
 double accumulate_volumes(const Delaunay& dt, const std::vector<std::uint8_t>& wanted, std::vector<double>& volume) {
   double min_d2 = std::numeric_limits<double>::infinity();
+  // The neighbours' data are the cache misses of this loop: fetch those of the cell kAhead places ahead.
+  constexpr int kAhead = 4;
+  auto ahead = dt.finite_cells_begin();
+  for (int k = 0; k < kAhead && ahead != dt.finite_cells_end(); ++k) ++ahead;
   for (auto t : dt.finite_cell_handles()) {
+    if (ahead != dt.finite_cells_end()) {
+      for (int i = 0; i < 4; ++i) __builtin_prefetch(&ahead->neighbor(i)->info());
+      ++ahead;
+    }
     const std::uint32_t it = t->info().number;
     if (it == kNone) continue;
     std::uint32_t id[4];
