@@ -57,7 +57,8 @@ CellCounts number_cells(Delaunay& dt, const std::vector<std::uint8_t>& wanted) {
   return counts;
 }
 
-std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt, const std::vector<Delaunay::Vertex_handle>& new_vertices,
+std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt,
+                                                    const std::vector<Delaunay::Vertex_handle>& new_vertices,
                                                     const std::vector<std::uint8_t>& wanted, CellCounts& counts) {
   std::vector<Delaunay::Cell_handle> around, fresh;
   for (auto v : new_vertices) dt.incident_cells(v, std::back_inserter(around));

@@ -71,7 +71,8 @@ CellCounts number_cells(Delaunay& dt, const std::vector<std::uint8_t>& wanted);
 
 // After inserting new_vertices: numbers the tetrahedra around them, which are all the tetrahedra created
 // since number_cells (the others kept their numbers and centres). Returns the newly numbered ones.
-std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt, const std::vector<Delaunay::Vertex_handle>& new_vertices,
+std::vector<Delaunay::Cell_handle> number_new_cells(Delaunay& dt,
+                                                    const std::vector<Delaunay::Vertex_handle>& new_vertices,
                                                     const std::vector<std::uint8_t>& wanted, CellCounts& counts);
 
 // Adds the Voronoi volume of every wanted vertex to volume[info] (volume zeroed by the caller, and as long

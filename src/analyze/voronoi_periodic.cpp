@@ -43,7 +43,8 @@ Point to_point(const Vec3& p) { return Point(p[0], p[1], p[2]); }
 // One triangulation attempt with a fixed layer width; certify() reports what the attempt lacks.
 class Attempt {
  public:
-  Attempt(const Points& x, double L, double w) : x_(x), n_(x.size()), ghosts_(x, L, w), spacing_(std::cbrt(L * L * L / double(n_))) {
+  Attempt(const Points& x, double L, double w)
+      : x_(x), n_(x.size()), ghosts_(x, L, w), spacing_(std::cbrt(L * L * L / double(n_))) {
     const auto& images = ghosts_.images();
     std::vector<std::pair<Point, std::uint32_t>> input;
     input.reserve(n_ + images.size());
@@ -100,7 +101,8 @@ class Attempt {
   }
 
   // Appends to `missing` the absent images inside the spheres of the numbered tetrahedra among `cells`
-  // (each image once, and only those not already inserted). False if a sphere is too large to search (reaches half the box).
+  // (each image once, and only those not already inserted). False if a sphere is too large to search
+  // (it reaches half the box).
   template <class Cells>
   bool find_missing(const Cells& cells, std::vector<PeriodicImage>& missing) {
     const double L = ghosts_.box(), w = ghosts_.width();

@@ -101,7 +101,8 @@ TEST_CASE("test_analyze_kgamma KS distance is large for a mismatched distributio
   const std::size_t n = 20000;
   const auto v = kgamma_sample(rng, n, 2.0, 1.0, 0.0);  // k = 2 data against k = 8 with the same mean
   double exact = 0;  // sup |F_2 - F_8| on a fine grid: its error is far below the sampling term
-  for (double x = 0; x < 20; x += 1e-4) exact = std::max(exact, std::abs(kgamma_cdf(x, 2, 1, 0) - kgamma_cdf(x, 8, 0.25, 0)));
+  for (double x = 0; x < 20; x += 1e-4)
+    exact = std::max(exact, std::abs(kgamma_cdf(x, 2, 1, 0) - kgamma_cdf(x, 8, 0.25, 0)));
   const double d = ks_distance_kgamma(v, 8.0, 0.25, 0.0);
   // |D_sample - D_exact| <= sup |F_n - F_2| < 1.63 / sqrt(n) with 99% probability.
   CHECK(std::abs(d - exact) < ks_critical(n));

@@ -23,7 +23,8 @@ Vec3 long_double_circumcentre(const Point& p0, const Point& p1, const Point& p2,
   const LD cax = cy * az - cz * ay, cay = cz * ax - cx * az, caz = cx * ay - cy * ax;
   const LD abx = ay * bz - az * by, aby = az * bx - ax * bz, abz = ax * by - ay * bx;
   const LD det2 = 2 * (ax * bcx + ay * bcy + az * bcz);
-  return {double(p0.x() + (a2 * bcx + b2 * cax + c2 * abx) / det2), double(p0.y() + (a2 * bcy + b2 * cay + c2 * aby) / det2),
+  return {double(p0.x() + (a2 * bcx + b2 * cax + c2 * abx) / det2),
+          double(p0.y() + (a2 * bcy + b2 * cay + c2 * aby) / det2),
           double(p0.z() + (a2 * bcz + b2 * caz + c2 * abz) / det2)};
 }
 

@@ -63,7 +63,8 @@ int main(int argc, char** argv) try {
   }
   if (mode == "engine" && argc >= 3) {
     const Packing p = read_packing(argv[2]);
-    std::printf("width\tn\tcpu_seconds\tcells_per_second\tghosts\tfixups\twidenings\texact\ttetrahedra\tvolume_error\n");
+    std::printf("width\tn\tcpu_seconds\tcells_per_second\tghosts\tfixups\twidenings\texact\ttetrahedra"
+                "\tvolume_error\n");
     for (int a = 3; a < argc || a == 3; ++a) {
       const double width = a < argc ? std::atof(argv[a]) : kGhostWidthFactor;
       const double t0 = cpu_seconds();
