@@ -50,6 +50,11 @@ TEST_CASE("test_analyze_voronoi Poisson volumes tile the periodic box", "[analyz
     // each cell is accurate to ~1e-15 relative; the sum of n of them to ~n^(1/2) 1e-16
     CHECK(relative_sum_error(v, *p.box) < 1e-10);
     for (std::size_t i = 0; i < n; ++i) REQUIRE(v.volume[i] > 0);
+    const VoronoiSummary s = summarize_voronoi(v);
+    const double L3 = *p.box * *p.box * *p.box;
+    CHECK(std::abs(s.volume_sum / L3 - 1) < 1e-10);
+    CHECK(s.packing_fraction == Approx(p.packing_fraction()).epsilon(1e-10));
+    CHECK(s.cells == n);
     CHECK(v.min_distance == Approx(p.summary.has("min_distance") ? p.summary.get_double("min_distance")
                                                                  : closest_pair(p.positions, p.box).distance)
                                 .epsilon(1e-14));
