@@ -16,10 +16,11 @@ VoronoiCells voronoi_bounded(const Points& x, const std::vector<bool>& wanted_in
   const std::size_t n = x.size();
   if (wanted_in.size() != n) throw Error("voronoi: mask size differs from the number of points");
   if (n >= kNone) throw Error("voronoi: too many points for 32-bit indices");
-  std::vector<std::pair<Point, std::uint32_t>> input;
-  input.reserve(n);
-  for (std::uint32_t i = 0; i < n; ++i) input.emplace_back(Point(x[i][0], x[i][1], x[i][2]), i);
-  Delaunay dt(input.begin(), input.end());
+  std::vector<Point> points;
+  points.reserve(n);
+  for (const auto& p : x) points.emplace_back(p[0], p[1], p[2]);
+  Delaunay dt;
+  insert_sorted(dt, points);
   std::vector<std::uint8_t> wanted(n);
   for (std::size_t i = 0; i < n; ++i) wanted[i] = wanted_in[i];
   // Hull vertices have unbounded cells: never a cell, whatever the caller asked.

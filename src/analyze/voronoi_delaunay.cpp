@@ -2,8 +2,14 @@
 
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
+#include <string>
+
+#include "util/progress.hpp"
 
 namespace granpack::voronoi_detail {
 
@@ -22,6 +28,24 @@ Vec3 exact_circumcentre(const Point& p0, const Point& p1, const Point& p2, const
 constexpr int kFacet[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 
 }  // namespace
+
+void insert_sorted(Delaunay& dt, const std::vector<Point>& points) {
+  std::vector<std::size_t> order(points.size());  // the property map's key type
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  using Map = CGAL::Pointer_property_map<Point>::const_type;
+  CGAL::spatial_sort(order.begin(), order.end(),
+                     CGAL::Spatial_sort_traits_adapter_3<K, Map>(CGAL::make_property_map(points)));
+  Progress progress("voronoi");
+  Delaunay::Cell_handle hint;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto v = dt.insert(points[order[k]], hint);
+    v->info() = static_cast<std::uint32_t>(order[k]);
+    hint = v->cell();
+    if (progress.enabled() && k % 8192 == 0)
+      progress.update(double(k) / order.size(), "triangulating " + std::to_string(k) + " of " +
+                                                    std::to_string(order.size()) + " points (ghosts included)");
+  }
+}
 
 Vec3 circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3, bool& exact) {
   const Vec3 o = to_vec(p0);

@@ -56,6 +56,10 @@ constexpr double kFlatness = 1e3;
 
 inline Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
+// Inserts points[i] with vertex info i, in CGAL's spatial order (BRIO Hilbert sort: each point near the
+// previous one, so that locating it is a short walk), reporting progress on a terminal.
+void insert_sorted(Delaunay& dt, const std::vector<Point>& points);
+
 // The circumcentre of a positively oriented tetrahedron; `exact` is set when rationals were needed.
 Vec3 circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3, bool& exact);
 

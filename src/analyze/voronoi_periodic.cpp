@@ -48,13 +48,12 @@ class Attempt {
   Attempt(const Points& x, double L, double w)
       : x_(x), n_(x.size()), ghosts_(x, L, w), spacing_(std::cbrt(L * L * L / double(n_))) {
     const auto& images = ghosts_.images();
-    std::vector<std::pair<Point, std::uint32_t>> input;
-    input.reserve(n_ + images.size());
-    for (std::uint32_t i = 0; i < n_; ++i) input.emplace_back(to_point(x[i]), i);
-    for (std::size_t g = 0; g < images.size(); ++g)
-      input.emplace_back(to_point(ghosts_.position(images[g])), static_cast<std::uint32_t>(n_ + g));
-    dt_.insert(input.begin(), input.end());  // spatially sorted (CGAL's BRIO Hilbert order), then inserted
-    wanted_.assign(n_ + images.size(), 0);
+    std::vector<Point> points;
+    points.reserve(n_ + images.size());
+    for (const auto& p : x) points.push_back(to_point(p));
+    for (const auto& m : images) points.push_back(to_point(ghosts_.position(m)));
+    insert_sorted(dt_, points);
+    wanted_.assign(points.size(), 0);
     std::fill(wanted_.begin(), wanted_.begin() + n_, 1);
   }
 
