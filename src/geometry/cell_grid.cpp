@@ -4,10 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "util/error.hpp"
+
 namespace granpack {
 
 CellGrid::CellGrid(const Points& x, std::optional<double> box, double min_cell_side, std::size_t max_cells)
-    : x_(x), box_(box) {
+    : box_(box) {
+  if (x.size() >= std::size_t(UINT32_MAX)) throw Error("too many points for the cell grid (at most 2^32 - 2)");
   Vec3 extent;
   if (box_) {
     lo_ = Vec3::Zero();
@@ -34,24 +37,27 @@ CellGrid::CellGrid(const Points& x, std::optional<double> box, double min_cell_s
     nc_[k] = nk;
     side_[k] = extent[k] / nk;
   }
+  round_images_ = box_ && (nc_[0] < 3 || nc_[1] < 3 || nc_[2] < 3);
   const std::size_t cells = std::size_t(nc_[0]) * nc_[1] * nc_[2];
   cell_start_.assign(cells + 1, 0);
-  cell_of_point_.resize(x.size());
+  std::vector<std::uint32_t> cell_of_point(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
-    cell_of_point_[i] = static_cast<std::uint32_t>(cell_of(x[i]));
-    ++cell_start_[cell_of_point_[i] + 1];
+    cell_of_point[i] = static_cast<std::uint32_t>(cell_of(x[i]));
+    ++cell_start_[cell_of_point[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   sorted_.resize(x.size());
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < x.size(); ++i) sorted_[fill[cell_of_point_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < x.size(); ++i) sorted_[fill[cell_of_point[i]]++] = static_cast<std::uint32_t>(i);
+  xs_.resize(x.size());
+  for (std::size_t r = 0; r < x.size(); ++r) xs_[r] = x[sorted_[r]];
 }
 
 std::array<int, 3> CellGrid::cell_coords(const Vec3& p) const {
   std::array<int, 3> c{};
   for (int k = 0; k < 3; ++k) {
     double u = p[k];
-    if (box_) u = wrap_coordinate(u, *box_);
+    if (box_ && !(u >= 0 && u < *box_)) u = wrap_coordinate(u, *box_);
     int ck = int(std::floor((u - lo_[k]) / side_[k]));
     c[k] = std::clamp(ck, 0, nc_[k] - 1);
   }
@@ -61,6 +67,35 @@ std::array<int, 3> CellGrid::cell_coords(const Vec3& p) const {
 std::size_t CellGrid::cell_of(const Vec3& p) const {
   const auto c = cell_coords(p);
   return index(c[0], c[1], c[2]);
+}
+
+CellGrid::RankPair CellGrid::closest_pair_within(double radius) const {
+  // The forward search with a bound that shrinks as closer pairs turn up: the comparison is almost never
+  // true, so this costs little more than reading the candidates.
+  RankPair best{radius * radius, 0, 0};
+  const double L = box_ ? *box_ : 0.0;
+  Range ranges[27];
+  for (int a = 0; a < nc_[0]; ++a)
+    for (int b = 0; b < nc_[1]; ++b)
+      for (int c = 0; c < nc_[2]; ++c) {
+        const std::size_t cell = index(a, b, c);
+        const std::uint32_t s0 = cell_start_[cell], s1 = cell_start_[cell + 1];
+        if (s0 == s1) continue;
+        const int n = forward_ranges(a, b, c, ranges);
+        for (std::uint32_t s = s0; s < s1; ++s) {
+          const Vec3 xi = xs_[s];
+          for (int k = 0; k < n; ++k) {
+            const Range& g = ranges[k];
+            for (std::uint32_t t = k == 0 ? s + 1 : g.t0; t < g.t1; ++t) {
+              Vec3 d = (xs_[t] - xi) + g.shift;
+              if (round_images_) d = min_image(d, L);
+              const double d2 = d.squaredNorm();
+              if (d2 < best.distance2) best = {d2, s, t};
+            }
+          }
+        }
+      }
+  return best;
 }
 
 ClosestPair closest_pair(const Points& x, std::optional<double> box) {
@@ -84,12 +119,12 @@ ClosestPair closest_pair(const Points& x, std::optional<double> box) {
   double r = 1.2 * std::cbrt(volume / double(x.size()));
   while (true) {
     if (box) r = std::min(r, 0.499 * *box);
-    CellGrid grid(x, box, r, std::max<std::size_t>(x.size(), 27));
-    grid.for_each_pair(r, [&](std::size_t i, std::size_t j, const Vec3& d) {
-      const double dist = d.norm();
-      if (dist < best.distance) best = {dist, i, j};
-    });
-    if (std::isfinite(best.distance)) return best;
+    const CellGrid grid(x, box, r, std::max<std::size_t>(x.size(), 27));
+    const CellGrid::RankPair p = grid.closest_pair_within(r);
+    if (p.r != p.s) {
+      const std::size_t i = grid.sorted_index()[p.r], j = grid.sorted_index()[p.s];
+      return {std::sqrt(p.distance2), std::min(i, j), std::max(i, j)};
+    }
     if (box && r >= 0.499 * *box) {
       // Fewer points than half-box spacing: brute force over all pairs.
       for (std::size_t i = 0; i < x.size(); ++i)

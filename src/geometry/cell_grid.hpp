@@ -1,7 +1,10 @@
 // A uniform cell grid over a periodic cube or over the bounding box of a bounded sample: the one
 // neighbour-search structure of the project (common neighbours, minimum distance, duplicate checks, the
-// Voronoi ghost layer, generators' overlap search). Points are bucketed by a counting sort, so each cell's
-// points are contiguous in sorted_index().
+// Voronoi ghost layer, generators' overlap search). Points are bucketed by a counting sort into cell order
+// ("ranks"); the grid keeps its own copy of the positions in that order, so that a pair search streams
+// through memory instead of jumping across the caller's array, crosses the periodic boundary by adding the
+// neighbour cell's image shift instead of rounding every displacement, and scans each row of three
+// neighbour cells as one contiguous run of ranks.
 //
 // Pair queries need cutoff <= cell side (set at construction); periodic queries also need cutoff < L/2 so
 // that the minimum image is the only image within reach (callers check and report "box too small").
@@ -26,29 +29,59 @@ class CellGrid {
   double cell_side(int axis) const { return side_[axis]; }
   std::size_t cell_count() const { return cell_start_.size() - 1; }
   std::size_t cell_of(const Vec3& p) const;
+  std::size_t size() const { return xs_.size(); }
 
-  // Calls f(i, j, d) once for each unordered pair i < j... (in no particular order) with |d| < cutoff,
+  // Cell order: the point of rank r is x[sorted_index()[r]], stored at sorted_positions()[r]; each cell's
+  // points have consecutive ranks, cells in row-major order.
+  const std::vector<std::uint32_t>& sorted_index() const { return sorted_; }
+  const Points& sorted_positions() const { return xs_; }
+
+  // Calls f(i, j, d) once for each unordered pair i < j (in no particular order) with |d| < cutoff,
   // where d = x[j] - x[i] (minimum image when periodic).
   template <class F>
   void for_each_pair(double cutoff, F&& f) const;
+
+  // The same search in rank order: for r = 0, 1, ... and, for each r, increasing s > r, calls f(r, s, d)
+  // for every pair with |d| < cutoff, d = sorted_positions()[s] - sorted_positions()[r] (minimum image when
+  // periodic). So the calls list a forward neighbour list (compressed sparse rows) in order, unsorted.
+  template <class F>
+  void for_each_forward_pair(double cutoff, F&& f) const;
 
   // Calls f(j, d) for every point j with |x[j] - p| < cutoff, d = x[j] - p (minimum image when periodic).
   template <class F>
   void for_each_near(const Vec3& p, double cutoff, F&& f) const;
 
+  // The closest pair among pairs closer than `radius` (<= cell side), as (squared distance, rank, rank);
+  // squared distance radius^2 and ranks 0, 0 if there is none.
+  struct RankPair {
+    double distance2;
+    std::uint32_t r, s;
+  };
+  RankPair closest_pair_within(double radius) const;
+
  private:
+  // A run of consecutive ranks in neighbouring cells, seen through one periodic image shift.
+  struct Range {
+    std::uint32_t t0, t1;
+    Vec3 shift;
+  };
+  // The cell (a, b, c) itself, then its neighbour cells that come after it in cell order, as ranges in
+  // increasing rank order (cells consecutive in cell order with the same shift merge). Returns the count.
+  int forward_ranges(int a, int b, int c, Range* out) const;
   std::array<int, 3> cell_coords(const Vec3& p) const;
   std::size_t index(int a, int b, int c) const { return (std::size_t(a) * nc_[1] + b) * nc_[2] + c; }
-  bool neighbour_cell(const std::array<int, 3>& c, int da, int db, int dc, std::size_t& out) const;
+  // The cell at offset (da, db, dc) from c, and the image shift to add to displacements towards its points
+  // (nonzero only across a periodic boundary). False if there is no such cell (bounded edge, thin axis).
+  bool neighbour_cell(const std::array<int, 3>& c, int da, int db, int dc, std::size_t& out, Vec3& shift) const;
 
-  const Points& x_;
   std::optional<double> box_;
+  bool round_images_ = false;  // periodic with a single-cell axis: displacements need min_image
   Vec3 lo_;
   std::array<int, 3> nc_{};
   std::array<double, 3> side_{};
-  std::vector<std::uint32_t> cell_start_;  // size cells+1
-  std::vector<std::uint32_t> sorted_;      // point indices grouped by cell
-  std::vector<std::uint32_t> cell_of_point_;
+  std::vector<std::uint32_t> cell_start_;  // size cells+1, ranks
+  std::vector<std::uint32_t> sorted_;      // rank -> point index
+  Points xs_;                              // positions by rank
 };
 
 // The smallest distance between two points (minimum image when periodic), with the pair; +inf if n < 2.
@@ -60,56 +93,96 @@ ClosestPair closest_pair(const Points& x, std::optional<double> box);
 
 // ---- implementation of the templates ----
 
-inline bool CellGrid::neighbour_cell(const std::array<int, 3>& c, int da, int db, int dc, std::size_t& out) const {
+inline bool CellGrid::neighbour_cell(const std::array<int, 3>& c, int da, int db, int dc, std::size_t& out,
+                                     Vec3& shift) const {
   int q[3] = {c[0] + da, c[1] + db, c[2] + dc};
   const int d[3] = {da, db, dc};
+  shift.setZero();
   for (int k = 0; k < 3; ++k) {
     if (nc_[k] < 3 && d[k] != 0) return false;  // a thin axis is a single cell: all its points are "same cell"
     if (q[k] < 0 || q[k] >= nc_[k]) {
       if (!box_) return false;
-      q[k] = (q[k] + nc_[k]) % nc_[k];
+      // Across the boundary: the neighbour's points are seen through their image one box side away.
+      shift[k] = q[k] < 0 ? -*box_ : *box_;
+      q[k] = q[k] < 0 ? q[k] + nc_[k] : q[k] - nc_[k];
     }
   }
   out = index(q[0], q[1], q[2]);
   return true;
 }
 
+inline int CellGrid::forward_ranges(int a, int b, int c, Range* out) const {
+  const std::uint32_t* cs = cell_start_.data();
+  const std::size_t cell = index(a, b, c);
+  int n = 0;
+  if (a > 0 && a < nc_[0] - 1 && b > 0 && b < nc_[1] - 1 && c > 0 && c < nc_[2] - 1) {
+    // Away from every boundary: the cell with its successor, then the four rows of three after it.
+    const std::size_t row = std::size_t(nc_[2]), plane = std::size_t(nc_[1]) * nc_[2];
+    out[n++] = {cs[cell], cs[cell + 2], Vec3::Zero()};
+    for (const std::size_t mid : {cell + row, cell + plane - row, cell + plane, cell + plane + row})
+      out[n++] = {cs[mid - 1], cs[mid + 2], Vec3::Zero()};
+    return n;
+  }
+  // Offsets per axis in the order of the wrapped coordinate, so that the nested loops visit neighbour cells
+  // by increasing index; a thin (single-cell) axis offers only offset 0.
+  const int abc[3] = {a, b, c};
+  int order[3][3], count[3];
+  for (int k = 0; k < 3; ++k) {
+    count[k] = nc_[k] < 3 ? 1 : 3;
+    const bool low = box_ && abc[k] == 0, high = box_ && abc[k] == nc_[k] - 1;
+    const int o[3] = {low ? 0 : high ? 1 : -1, low ? 1 : high ? -1 : 0, low ? -1 : high ? 0 : 1};
+    for (int m = 0; m < 3; ++m) order[k][m] = count[k] == 1 ? 0 : o[m];
+  }
+  for (int i0 = 0; i0 < count[0]; ++i0)
+    for (int i1 = 0; i1 < count[1]; ++i1)
+      for (int i2 = 0; i2 < count[2]; ++i2) {
+        std::size_t other;
+        Vec3 shift;
+        if (!neighbour_cell({a, b, c}, order[0][i0], order[1][i1], order[2][i2], other, shift)) continue;
+        if (other < cell) continue;
+        if (n > 0 && out[n - 1].t1 == cs[other] && out[n - 1].shift == shift) out[n - 1].t1 = cs[other + 1];
+        else out[n++] = {cs[other], cs[other + 1], shift};
+      }
+  return n;
+}
+
 template <class F>
-void CellGrid::for_each_pair(double cutoff, F&& f) const {
+void CellGrid::for_each_forward_pair(double cutoff, F&& f) const {
   const double c2 = cutoff * cutoff;
-  // Half shell: the cell itself (pairs i<j by sorted position) and 13 of its 26 neighbours.
-  static constexpr int kHalf[13][3] = {{1, 0, 0},  {1, 1, 0},  {0, 1, 0},  {-1, 1, 0}, {1, 0, 1},
-                                       {1, 1, 1},  {0, 1, 1},  {-1, 1, 1}, {1, -1, 1}, {0, -1, 1},
-                                       {-1, -1, 1}, {-1, 0, 1}, {0, 0, 1}};
+  const double L = box_ ? *box_ : 0.0;
+  const bool round = round_images_;
+  const Vec3* xs = xs_.data();
+  Range ranges[27];
   for (int a = 0; a < nc_[0]; ++a)
     for (int b = 0; b < nc_[1]; ++b)
       for (int c = 0; c < nc_[2]; ++c) {
         const std::size_t cell = index(a, b, c);
         const std::uint32_t s0 = cell_start_[cell], s1 = cell_start_[cell + 1];
+        if (s0 == s1) continue;
+        const int n = forward_ranges(a, b, c, ranges);
+        // ranges[0] starts with this cell: each of its points pairs with the ranks after it.
         for (std::uint32_t s = s0; s < s1; ++s) {
-          const std::uint32_t i = sorted_[s];
-          for (std::uint32_t t = s + 1; t < s1; ++t) {
-            const std::uint32_t j = sorted_[t];
-            Vec3 d = x_[j] - x_[i];
-            if (box_) d = min_image(d, *box_);
-            if (d.squaredNorm() < c2) f(i < j ? i : j, i < j ? j : i, i < j ? d : Vec3(-d));
-          }
-        }
-        for (const auto& h : kHalf) {
-          std::size_t other;
-          if (!neighbour_cell({a, b, c}, h[0], h[1], h[2], other)) continue;
-          const std::uint32_t t0 = cell_start_[other], t1 = cell_start_[other + 1];
-          for (std::uint32_t s = s0; s < s1; ++s) {
-            const std::uint32_t i = sorted_[s];
-            for (std::uint32_t t = t0; t < t1; ++t) {
-              const std::uint32_t j = sorted_[t];
-              Vec3 d = x_[j] - x_[i];
-              if (box_) d = min_image(d, *box_);
-              if (d.squaredNorm() < c2) f(i < j ? i : j, i < j ? j : i, i < j ? d : Vec3(-d));
+          const Vec3 xi = xs[s];
+          for (int k = 0; k < n; ++k) {
+            const Range& g = ranges[k];
+            for (std::uint32_t t = k == 0 ? s + 1 : g.t0; t < g.t1; ++t) {
+              // (x_t - x_s) + shift rounds exactly as min_image does for a pair across the boundary.
+              Vec3 d = (xs[t] - xi) + g.shift;
+              if (round) d = min_image(d, L);
+              if (d.squaredNorm() < c2) f(s, t, d);
             }
           }
         }
       }
+}
+
+template <class F>
+void CellGrid::for_each_pair(double cutoff, F&& f) const {
+  for_each_forward_pair(cutoff, [&](std::uint32_t r, std::uint32_t s, const Vec3& d) {
+    const std::uint32_t i = sorted_[r], j = sorted_[s];
+    if (i < j) f(std::size_t(i), std::size_t(j), d);
+    else f(std::size_t(j), std::size_t(i), Vec3(-d));
+  });
 }
 
 template <class F>
@@ -122,12 +195,13 @@ void CellGrid::for_each_near(const Vec3& p, double cutoff, F&& f) const {
     for (int db = -r1; db <= r1; ++db)
       for (int dc = -r2; dc <= r2; ++dc) {
         std::size_t other;
-        if (!neighbour_cell(c, da, db, dc, other)) continue;
+        Vec3 shift;
+        if (!neighbour_cell(c, da, db, dc, other, shift)) continue;
         for (std::uint32_t t = cell_start_[other]; t < cell_start_[other + 1]; ++t) {
-          const std::uint32_t j = sorted_[t];
-          Vec3 d = x_[j] - p;
+          // p may lie outside [0, L): the full minimum image, not the cell shift.
+          Vec3 d = xs_[t] - p;
           if (box_) d = min_image(d, *box_);
-          if (d.squaredNorm() < c2) f(j, d);
+          if (d.squaredNorm() < c2) f(std::size_t(sorted_[t]), d);
         }
       }
 }
