@@ -1,9 +1,89 @@
-// Placeholder until its issue lands: the command exists (so --help and dispatch are stable) but refuses to run.
+// granpack cna F.h5 [--cutoff LIST] [--out C.h5] [--json] [--margin M]: common-neighbour fractions p(q) and
+// Delta at one or more cutoffs, from one neighbour search.
+#include <chrono>
+#include <cstdio>
+
+#include "analyze/cna.hpp"
+#include "analyze/cna_output.hpp"
 #include "cli/commands.hpp"
+#include "granpack/version.hpp"
+#include "io/text_packing.hpp"
 #include "util/error.hpp"
+#include "util/options.hpp"
+#include "util/sha256.hpp"
 
 namespace granpack {
 
-int cmd_cna(int, char**) { throw Error("'cna' is not implemented yet"); }
+namespace {
+
+void print_table(const CnaResult& r) {
+  std::printf("grains %zu, counted %zu%s, min_distance %.17g d\n", r.grains, r.counted_grains,
+              r.periodic ? " (periodic)" : " (interior of a bounded sample)", r.min_distance);
+  for (const auto& c : r.cutoffs) {
+    std::printf("cutoff %s d: pairs %lld, mean_neighbours %.6g, delta %s\n", shortest_decimal(c.cutoff).c_str(),
+                static_cast<long long>(c.pairs), c.mean_neighbours, format_double(c.delta()).c_str());
+    for (std::size_t q = 0; q < c.q_counts.size(); ++q)
+      if (c.q_counts[q] > 0)
+        std::printf("  p(%zu) = %.6f  (%lld pairs)\n", q, c.p(q), static_cast<long long>(c.q_counts[q]));
+  }
+}
+
+}  // namespace
+
+int cmd_cna(int argc, char** argv) {
+  Options o("granpack cna F.h5 [--cutoff LIST] [--out C.h5] [--json] [--margin M]",
+            "Common-neighbour analysis: for every pair of grains closer than the cutoff, q = the number of grains\n"
+            "within the cutoff of both; prints p(q), Delta = p(3)p(5)/(p(2)p(4)), the pair count, the mean\n"
+            "number of neighbours and the minimum centre distance. A list of cutoffs is done in one pass.\n"
+            "Periodic: the box must be larger than twice the largest cutoff. Bounded: only pairs of grains at\n"
+            "least the margin inside the convex hull of the centres count (their neighbours may be any grain).");
+  o.positional("F.h5", "packing file")
+      .value("--cutoff", "LIST", "cutoff(s) in d, comma-separated (default 1.255), e.g. 1.05,1.1,1.2")
+      .value("--out", "C.h5", "write the q counts per cutoff (written atomically)")
+      .flag("--json", "print one JSON object on stdout")
+      .value("--margin", "M", "bounded samples: interior margin in d (default 2; ignored when periodic)");
+  if (!o.parse(argc, argv)) return 0;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<double> cutoffs =
+      o.has("--cutoff") ? o.get_double_list("--cutoff") : std::vector<double>{kCnaDefaultCutoff};
+  for (double c : cutoffs)
+    if (!(c > 0)) throw UsageError("--cutoff must be positive, got " + format_double(c));
+  const double margin = o.get_double("--margin", kCnaDefaultMargin);
+  if (margin < 0) throw UsageError("--margin must be non-negative, got " + format_double(margin));
+  const std::string input = o.positional_arg(0);
+
+  const Packing packing = read_packing(input);
+  const CnaResult r = common_neighbours(packing, cutoffs, margin);
+
+  if (o.has("--out")) {
+    Attributes prov;
+    prov.set("analysis", "cna");
+    prov.set("granpack_version", std::string(kVersion));
+    std::string list;
+    for (const auto& c : r.cutoffs) list += (list.empty() ? "" : ",") + shortest_decimal(c.cutoff);
+    prov.set("cutoffs", list);
+    if (!packing.periodic()) prov.set("margin", margin);
+    prov.set("inputs", storable_path(input) + " " + sha256_file(input));
+    if (packing.provenance.has("generator")) prov.set("input_generator", packing.provenance.get_string("generator"));
+    write_cna(o.get_string("--out"), r, prov);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.has("--json")) {
+    Json j;
+    if (r.cutoffs.size() == 1) {
+      j = cna_json(r.cutoffs[0], r);
+    } else {
+      Json list = Json::array();
+      for (const auto& c : r.cutoffs) list.push(cna_json(c, r));
+      j = Json::object();
+      j.set("cutoffs", list);
+    }
+    j.set("wall_seconds", seconds);
+    print_json(j);
+  } else if (!o.has("--out")) {
+    print_table(r);
+  }
+  return 0;
+}
 
 }  // namespace granpack

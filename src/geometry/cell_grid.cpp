@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "util/error.hpp"
+#include "util/huge_pages.hpp"
 
 namespace granpack {
 
@@ -25,8 +26,9 @@ CellGrid::CellGrid(const Points& x, std::optional<double> box, double min_cell_s
     lo_ = lo;
     extent = (hi - lo).cwiseMax(Vec3::Constant(1e-300));
   }
-  // Cells at least min_cell_side wide; no more than max_cells of them.
-  double side = std::max(min_cell_side, 1e-300);
+  // Cells at least min_cell_side wide, with a relative slack of 1e-9 so that rounding in assigning points
+  // to cells can never put two points closer than min_cell_side two cells apart; at most max_cells cells.
+  double side = std::max(min_cell_side * (1 + 1e-9), 1e-300);
   const double cube = std::cbrt(extent[0] * extent[1] * extent[2] / double(std::max<std::size_t>(max_cells, 1)));
   side = std::max(side, cube);
   for (int k = 0; k < 3; ++k) {
@@ -36,19 +38,22 @@ CellGrid::CellGrid(const Points& x, std::optional<double> box, double min_cell_s
     if (nk < 3) nk = 1;  // an axis has 1 cell or at least 3, so the 27 neighbour cells are distinct
     nc_[k] = nk;
     side_[k] = extent[k] / nk;
+    inverse_side_[k] = nk / extent[k];
   }
   round_images_ = box_ && (nc_[0] < 3 || nc_[1] < 3 || nc_[2] < 3);
   const std::size_t cells = std::size_t(nc_[0]) * nc_[1] * nc_[2];
-  cell_start_.assign(cells + 1, 0);
-  std::vector<std::uint32_t> cell_of_point(x.size());
+  cell_start_ = huge_vector<std::uint32_t>(cells + 1, 0);
+  std::vector<std::uint32_t> cell_of_point = huge_vector<std::uint32_t>(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) {
     cell_of_point[i] = static_cast<std::uint32_t>(cell_of(x[i]));
     ++cell_start_[cell_of_point[i] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  reserve_huge(sorted_, x.size());
   sorted_.resize(x.size());
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < x.size(); ++i) sorted_[fill[cell_of_point[i]]++] = static_cast<std::uint32_t>(i);
+  reserve_huge(xs_, x.size());
   xs_.resize(x.size());
   for (std::size_t r = 0; r < x.size(); ++r) xs_[r] = x[sorted_[r]];
 }
@@ -58,8 +63,9 @@ std::array<int, 3> CellGrid::cell_coords(const Vec3& p) const {
   for (int k = 0; k < 3; ++k) {
     double u = p[k];
     if (box_ && !(u >= 0 && u < *box_)) u = wrap_coordinate(u, *box_);
-    int ck = int(std::floor((u - lo_[k]) / side_[k]));
-    c[k] = std::clamp(ck, 0, nc_[k] - 1);
+    // Truncation is floor here (f >= 0 when it is converted); NaN lands in cell 0.
+    const double f = (u - lo_[k]) * inverse_side_[k];
+    c[k] = !(f >= 1) ? 0 : f >= nc_[k] - 1 ? nc_[k] - 1 : int(f);
   }
   return c;
 }
@@ -67,6 +73,12 @@ std::array<int, 3> CellGrid::cell_coords(const Vec3& p) const {
 std::size_t CellGrid::cell_of(const Vec3& p) const {
   const auto c = cell_coords(p);
   return index(c[0], c[1], c[2]);
+}
+
+std::size_t CellGrid::max_cell_occupancy() const {
+  std::uint32_t most = 0;
+  for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c) most = std::max(most, cell_start_[c + 1] - cell_start_[c]);
+  return most;
 }
 
 CellGrid::RankPair CellGrid::closest_pair_within(double radius) const {

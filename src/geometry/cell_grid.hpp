@@ -30,6 +30,7 @@ class CellGrid {
   std::size_t cell_count() const { return cell_start_.size() - 1; }
   std::size_t cell_of(const Vec3& p) const;
   std::size_t size() const { return xs_.size(); }
+  std::size_t max_cell_occupancy() const;  // the most points in one cell
 
   // Cell order: the point of rank r is x[sorted_index()[r]], stored at sorted_positions()[r]; each cell's
   // points have consecutive ranks, cells in row-major order.
@@ -68,6 +69,8 @@ class CellGrid {
   // The cell (a, b, c) itself, then its neighbour cells that come after it in cell order, as ranges in
   // increasing rank order (cells consecutive in cell order with the same shift merge). Returns the count.
   int forward_ranges(int a, int b, int c, Range* out) const;
+  template <bool kRound, class F>
+  void forward_pairs(double cutoff, F& f) const;
   std::array<int, 3> cell_coords(const Vec3& p) const;
   std::size_t index(int a, int b, int c) const { return (std::size_t(a) * nc_[1] + b) * nc_[2] + c; }
   // The cell at offset (da, db, dc) from c, and the image shift to add to displacements towards its points
@@ -78,7 +81,7 @@ class CellGrid {
   bool round_images_ = false;  // periodic with a single-cell axis: displacements need min_image
   Vec3 lo_;
   std::array<int, 3> nc_{};
-  std::array<double, 3> side_{};
+  std::array<double, 3> side_{}, inverse_side_{};
   std::vector<std::uint32_t> cell_start_;  // size cells+1, ranks
   std::vector<std::uint32_t> sorted_;      // rank -> point index
   Points xs_;                              // positions by rank
@@ -123,23 +126,37 @@ inline int CellGrid::forward_ranges(int a, int b, int c, Range* out) const {
       out[n++] = {cs[mid - 1], cs[mid + 2], Vec3::Zero()};
     return n;
   }
-  // Offsets per axis in the order of the wrapped coordinate, so that the nested loops visit neighbour cells
-  // by increasing index; a thin (single-cell) axis offers only offset 0.
+  // Near a boundary: per axis, the neighbour coordinates (wrapped when periodic, dropped when bounded) in
+  // increasing order with their image shifts, so that the nested loops visit cells by increasing index. A
+  // thin (single-cell) axis offers only the cell itself.
   const int abc[3] = {a, b, c};
-  int order[3][3], count[3];
+  int q[3][3], count[3];
+  double sh[3][3];
   for (int k = 0; k < 3; ++k) {
-    count[k] = nc_[k] < 3 ? 1 : 3;
-    const bool low = box_ && abc[k] == 0, high = box_ && abc[k] == nc_[k] - 1;
-    const int o[3] = {low ? 0 : high ? 1 : -1, low ? 1 : high ? -1 : 0, low ? -1 : high ? 0 : 1};
-    for (int m = 0; m < 3; ++m) order[k][m] = count[k] == 1 ? 0 : o[m];
+    count[k] = 0;
+    if (nc_[k] < 3) {
+      q[k][0] = abc[k], sh[k][0] = 0.0, count[k] = 1;
+      continue;
+    }
+    for (int o = -1; o <= 1; ++o) {
+      int v = abc[k] + o;
+      double shift = 0.0;
+      if (v < 0 || v >= nc_[k]) {
+        if (!box_) continue;
+        shift = v < 0 ? -*box_ : *box_;
+        v = v < 0 ? v + nc_[k] : v - nc_[k];
+      }
+      int at = count[k]++;
+      for (; at > 0 && q[k][at - 1] > v; --at) q[k][at] = q[k][at - 1], sh[k][at] = sh[k][at - 1];
+      q[k][at] = v, sh[k][at] = shift;
+    }
   }
   for (int i0 = 0; i0 < count[0]; ++i0)
     for (int i1 = 0; i1 < count[1]; ++i1)
       for (int i2 = 0; i2 < count[2]; ++i2) {
-        std::size_t other;
-        Vec3 shift;
-        if (!neighbour_cell({a, b, c}, order[0][i0], order[1][i1], order[2][i2], other, shift)) continue;
+        const std::size_t other = index(q[0][i0], q[1][i1], q[2][i2]);
         if (other < cell) continue;
+        const Vec3 shift(sh[0][i0], sh[1][i1], sh[2][i2]);
         if (n > 0 && out[n - 1].t1 == cs[other] && out[n - 1].shift == shift) out[n - 1].t1 = cs[other + 1];
         else out[n++] = {cs[other], cs[other + 1], shift};
       }
@@ -148,9 +165,14 @@ inline int CellGrid::forward_ranges(int a, int b, int c, Range* out) const {
 
 template <class F>
 void CellGrid::for_each_forward_pair(double cutoff, F&& f) const {
+  if (round_images_) forward_pairs<true>(cutoff, f);
+  else forward_pairs<false>(cutoff, f);
+}
+
+template <bool kRound, class F>
+void CellGrid::forward_pairs(double cutoff, F& f) const {
   const double c2 = cutoff * cutoff;
   const double L = box_ ? *box_ : 0.0;
-  const bool round = round_images_;
   const Vec3* xs = xs_.data();
   Range ranges[27];
   for (int a = 0; a < nc_[0]; ++a)
@@ -168,7 +190,7 @@ void CellGrid::for_each_forward_pair(double cutoff, F&& f) const {
             for (std::uint32_t t = k == 0 ? s + 1 : g.t0; t < g.t1; ++t) {
               // (x_t - x_s) + shift rounds exactly as min_image does for a pair across the boundary.
               Vec3 d = (xs[t] - xi) + g.shift;
-              if (round) d = min_image(d, L);
+              if (kRound) d = min_image(d, L);
               if (d.squaredNorm() < c2) f(s, t, d);
             }
           }

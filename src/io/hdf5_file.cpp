@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "util/error.hpp"
+#include "util/huge_pages.hpp"
 
 namespace granpack {
 namespace {
@@ -206,7 +207,7 @@ std::vector<T> read_all(hid_t file, const std::string& path, const std::string& 
   H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
   std::size_t count = 1;
   for (auto d : dims) count *= d;
-  std::vector<T> data(count);
+  std::vector<T> data = huge_vector<T>(count);
   if (count > 0 && H5Dread(ds.id, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
     throw Error("'" + path + "': cannot read dataset '" + name + "' (truncated or corrupt)");
   return data;

@@ -7,6 +7,7 @@
 #include "granpack/version.hpp"
 #include "io/hdf5_file.hpp"
 #include "util/error.hpp"
+#include "util/huge_pages.hpp"
 #include "util/json.hpp"
 
 namespace granpack {
@@ -94,6 +95,7 @@ Packing read_packing(const std::string& path) {
   if (dims.size() != 2 || dims[1] != 3) throw Error("'" + path + "': /positions must be n x 3");
   if (root.has("n") && root.get_double("n") != double(dims[0]))
     throw Error("'" + path + "': attribute n disagrees with /positions (truncated?)");
+  reserve_huge(p.positions, dims[0]);
   p.positions.resize(dims[0]);
   for (std::size_t i = 0; i < dims[0]; ++i) p.positions[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
   if (r.has("/provenance")) p.provenance = r.attributes("/provenance");
