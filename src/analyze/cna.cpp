@@ -4,11 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "analyze/cna_output.hpp"
 #include "geometry/cell_grid.hpp"
 #include "geometry/convex_hull.hpp"
 #include "util/error.hpp"
 #include "util/huge_pages.hpp"
-#include "util/json.hpp"
 
 namespace granpack {
 
@@ -118,7 +118,7 @@ struct Triangles {
 };
 
 void check_cutoff(double c) {
-  if (!(std::isfinite(c) && c > 0)) throw Error("cutoff must be positive and finite, got " + format_double(c));
+  if (!(std::isfinite(c) && c > 0)) throw Error("cutoff must be positive and finite, got " + shortest_decimal(c));
 }
 
 Triangles count_all(const Packing& p, const std::vector<double>& sorted_cutoffs) {
@@ -128,8 +128,8 @@ Triangles count_all(const Packing& p, const std::vector<double>& sorted_cutoffs)
   if (p.box) {
     const double L = *p.box;
     if (!(L > 2 * cmax))
-      throw Error("the periodic box (side " + format_double(L) + " d) must be larger than twice the largest cutoff (" +
-                  format_double(cmax) + " d)");
+      throw Error("the periodic box (side " + shortest_decimal(L) + " d) must be larger than twice the largest cutoff (" +
+                  shortest_decimal(cmax) + " d)");
     volume = L * L * L;
   } else {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -148,7 +148,7 @@ Triangles count_all(const Packing& p, const std::vector<double>& sorted_cutoffs)
       for (std::uint32_t e = t.graph.start[r]; e < t.graph.start[r + 1]; ++e) ++degree[t.graph.next[e]];
     }
     if (*std::max_element(degree.begin(), degree.end()) > 65536)
-      throw Error("cutoff " + format_double(cmax) + " d is too large: a grain has more than 65536 neighbours");
+      throw Error("cutoff " + shortest_decimal(cmax) + " d is too large: a grain has more than 65536 neighbours");
   }
   t.cnt = huge_vector<std::uint16_t>(edges * m, 0);
   if (p.box && *p.box < 3 * cmax) count_triangles<true>(t.graph, m, t.grid.sorted_positions(), *p.box, t.cnt.data());
@@ -165,17 +165,17 @@ CnaResult common_neighbours(const Packing& p, const std::vector<double>& cutoffs
   std::vector<double> sorted = cutoffs;
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t l = 1; l < sorted.size(); ++l)
-    if (sorted[l] == sorted[l - 1]) throw Error("cutoff " + format_double(sorted[l]) + " is given twice");
+    if (sorted[l] == sorted[l - 1]) throw Error("cutoff " + shortest_decimal(sorted[l]) + " is given twice");
   const std::size_t n = p.size(), m = sorted.size();
 
   // Which grains count, by index; checked before the (longer) search.
   std::vector<bool> counted(n, true);
   if (!p.box) {
     if (!(std::isfinite(margin) && margin >= 0))
-      throw Error("margin must be non-negative and finite, got " + format_double(margin));
+      throw Error("margin must be non-negative and finite, got " + shortest_decimal(margin));
     counted = interior_mask(p.positions, margin);
     if (std::none_of(counted.begin(), counted.end(), [](bool b) { return b; }))
-      throw Error("no grain lies at least " + format_double(margin) + " d inside the sample's convex hull");
+      throw Error("no grain lies at least " + shortest_decimal(margin) + " d inside the sample's convex hull");
   }
 
   const Triangles t = count_all(p, sorted);

@@ -47,9 +47,9 @@ int cmd_cna(int argc, char** argv) {
   const std::vector<double> cutoffs =
       o.has("--cutoff") ? o.get_double_list("--cutoff") : std::vector<double>{kCnaDefaultCutoff};
   for (double c : cutoffs)
-    if (!(c > 0)) throw UsageError("--cutoff must be positive, got " + format_double(c));
+    if (!(c > 0)) throw UsageError("--cutoff must be positive, got " + shortest_decimal(c));
   const double margin = o.get_double("--margin", kCnaDefaultMargin);
-  if (margin < 0) throw UsageError("--margin must be non-negative, got " + format_double(margin));
+  if (margin < 0) throw UsageError("--margin must be non-negative, got " + shortest_decimal(margin));
   const std::string input = o.positional_arg(0);
 
   const Packing packing = read_packing(input);
