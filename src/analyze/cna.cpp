@@ -93,9 +93,35 @@ void count_triangles(const ForwardGraph& g, std::size_t m, const Points& xs, dou
       const std::uint32_t s = next[e];
       std::uint32_t i = e + 1, j = start[s];
       const std::uint32_t es = start[s + 1];
+      // Branch-free where the images need no check: whether a step finds a common neighbour is
+      // unpredictable, so its outcome is added (0 or 1), not tested.
+      if (!kCheckImages && m == 1) {
+        std::uint16_t on_e = 0;
+        while (i < er && j < es) {
+          const std::uint32_t a = next[i], b = next[j];
+          const std::uint16_t hit = a == b;
+          on_e += hit, cnt[i] += hit, cnt[j] += hit;
+          i += a <= b;
+          j += b <= a;
+        }
+        cnt[e] += on_e;
+        continue;
+      }
+      if (!kCheckImages) {
+        const std::size_t le = level[e];
+        while (i < er && j < es) {
+          const std::uint32_t a = next[i], b = next[j];
+          const std::uint16_t hit = a == b;
+          const std::size_t l = std::max({le, std::size_t(level[i]), std::size_t(level[j])});
+          cnt[std::size_t(e) * m + l] += hit, cnt[std::size_t(i) * m + l] += hit, cnt[std::size_t(j) * m + l] += hit;
+          i += a <= b;
+          j += b <= a;
+        }
+        continue;
+      }
       while (i < er && j < es) {
         const std::uint32_t a = next[i], b = next[j];
-        if (a == b && (!kCheckImages || closes(xs, L, r, s, a))) {
+        if (a == b && closes(xs, L, r, s, a)) {
           if (m == 1) {
             ++cnt[e], ++cnt[i], ++cnt[j];
           } else {

@@ -1,5 +1,7 @@
 // granpack cna F.h5 [--cutoff LIST] [--out C.h5] [--json] [--margin M]: common-neighbour fractions p(q) and
 // Delta at one or more cutoffs, from one neighbour search.
+#include <malloc.h>
+
 #include <chrono>
 #include <cstdio>
 
@@ -44,6 +46,11 @@ int cmd_cna(int argc, char** argv) {
       .value("--margin", "M", "bounded samples: interior margin in d (default 2; ignored when periodic)");
   if (!o.parse(argc, argv)) return 0;
   const auto start = std::chrono::steady_clock::now();
+  // The stages (read, validate, grid, graph, counts) allocate and free arrays of tens of MB in turn. Keep
+  // them on the heap when freed, so that the next stage reuses memory already faulted in instead of
+  // mapping fresh pages (a page fault costs ~24 us on the virtual machines this runs on).
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const std::vector<double> cutoffs =
       o.has("--cutoff") ? o.get_double_list("--cutoff") : std::vector<double>{kCnaDefaultCutoff};
   for (double c : cutoffs)
