@@ -7,11 +7,13 @@
 #   search_*    the cell grid and forward pair search alone (at the largest cutoff)
 #   baseline_*  the obvious method in the same run: per cutoff, sorted std::vector neighbour lists and a merge
 #               intersection per pair (checked to give the engine's counts)
-# seconds: CPU time (user + sys), the least of REPEATS runs; pairs: counted pairs summed over the cutoffs;
+# seconds: CPU time (user + sys), the least of REPEATS runs (BASELINE_REPEATS for the slow baseline); pairs:
+# counted pairs summed over the cutoffs (search_*: the pairs found at the largest cutoff);
 # peak_mib: peak resident memory of the process; load: the 1-minute load average when measured (2 cores).
 set -euo pipefail
 : "${GRANPACK:?}" "${BENCH_BIN:?}"
 REPEATS=${REPEATS:-3}
+BASELINE_REPEATS=${BASELINE_REPEATS:-1}
 SIZES=${SIZES:-"10000 100000 1000000"}
 SWEEP=1.05,1.1,1.15,1.2,1.25,1.3,1.35,1.4
 TMP=$(mktemp -d)
@@ -42,7 +44,9 @@ for n in $SIZES; do
         'BEGIN {printf "%s\t%s\t%s\t%s\t%s\t%.4g\t%.1f\t%s\t%s\t%s\t%s\n", c, n, m, s, p, p / s, k / 1024, w, u, y, l}'
       for method in engine search baseline; do
         best=""
-        for _ in $(seq "$REPEATS"); do
+        reps=$REPEATS
+        [ "$method" = baseline ] && reps=$BASELINE_REPEATS
+        for _ in $(seq "$reps"); do
           row=$("$BENCH_BIN/bench_analyze_cna" run "$kind" "$n" "$cutoffs" "$method")
           s=$(echo "$row" | cut -f4)
           if [ -z "$best" ] || awk -v a="$s" -v b="$(echo "$best" | cut -f4)" 'BEGIN {exit !(a < b)}'; then best=$row; fi
