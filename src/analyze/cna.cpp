@@ -136,7 +136,8 @@ void count_triangles(const ForwardGraph& g, std::size_t m, const Points& xs, dou
   }
 }
 
-// Everything both analyses need: the grid, the graph at the largest cutoff, the triangle counts.
+// Everything both analyses need: the grid (for its rank order), the graph at the largest cutoff, and the
+// triangle counts of each pair and level.
 struct Triangles {
   CellGrid grid;
   ForwardGraph graph;
@@ -154,8 +155,8 @@ Triangles count_all(const Packing& p, const std::vector<double>& sorted_cutoffs)
   if (p.box) {
     const double L = *p.box;
     if (!(L > 2 * cmax))
-      throw Error("the periodic box (side " + shortest_decimal(L) + " d) must be larger than twice the largest cutoff (" +
-                  shortest_decimal(cmax) + " d)");
+      throw Error("the periodic box (side " + shortest_decimal(L) +
+                  " d) must be larger than twice the largest cutoff (" + shortest_decimal(cmax) + " d)");
     volume = L * L * L;
   } else {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -253,7 +254,8 @@ CnaResult common_neighbours(const Packing& p, const std::vector<double>& cutoffs
     incident_sum += incident[l];
     c.mean_neighbours = double(incident_sum) / double(out.counted_grains);
   }
-  for (double c : cutoffs) out.cutoffs.push_back(by_level[std::lower_bound(sorted.begin(), sorted.end(), c) - sorted.begin()]);
+  for (double c : cutoffs)
+    out.cutoffs.push_back(by_level[std::size_t(std::lower_bound(sorted.begin(), sorted.end(), c) - sorted.begin())]);
   return out;
 }
 

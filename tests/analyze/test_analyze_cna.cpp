@@ -183,7 +183,8 @@ TEST_CASE("test_analyze_cna BCC: the 1661 and 1441 pairs", "[analyze]") {
     INFO("k = " << k);
     const Packing p = bcc(k);
     const std::size_t n = p.size();
-    const std::vector<double> cutoffs = k == 6 ? kSweep : std::vector<double>{1.05, 1.1, 1.15, 1.2, 1.255, 1.3, 1.4, 1.6};
+    const std::vector<double> cutoffs =
+        k == 6 ? kSweep : std::vector<double>{1.05, 1.1, 1.15, 1.2, 1.255, 1.3, 1.4, 1.6};
     const CnaResult r = common_neighbours(p, cutoffs);
     for (const auto& c : r.cutoffs) {
       INFO("cutoff " << c.cutoff);

@@ -62,7 +62,8 @@ TEST_CASE("test_geometry_closest_pair equals brute force, periodic images includ
   CHECK(b.distance == best);
 }
 
-TEST_CASE("test_geometry_cell_grid forward pairs come in rank order, once each, as brute force finds them", "[geometry]") {
+TEST_CASE("test_geometry_cell_grid forward pairs come in rank order, once each, as brute force finds them",
+          "[geometry]") {
   Rng rng(11);
   // Periodic boxes with 1 cell per axis (images rounded), exactly 3 cells, and many; bounded slabs with a
   // thin axis; a cutoff smaller than the cell side.
@@ -90,7 +91,8 @@ TEST_CASE("test_geometry_cell_grid forward pairs come in rank order, once each, 
     std::int64_t last_r = -1, last_s = -1;
     bool ordered = true;
     g.for_each_forward_pair(c.cutoff, [&](std::uint32_t r, std::uint32_t s, const Vec3& d) {
-      ordered = ordered && r < s && (std::int64_t(r) > last_r || (std::int64_t(r) == last_r && std::int64_t(s) > last_s));
+      const bool later = std::int64_t(r) > last_r || (std::int64_t(r) == last_r && std::int64_t(s) > last_s);
+      ordered = ordered && r < s && later;
       last_r = r, last_s = s;
       Vec3 ref = xs[s] - xs[r];
       if (box) ref = min_image(ref, *box);
