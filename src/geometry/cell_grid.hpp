@@ -175,6 +175,11 @@ void CellGrid::forward_pairs(double cutoff, F& f) const {
   const double L = box_ ? *box_ : 0.0;
   const Vec3* xs = xs_.data();
   Range ranges[27];
+  struct Hit {
+    Vec3 d;
+    std::uint32_t t;
+  };
+  std::vector<Hit> hits;
   for (int a = 0; a < nc_[0]; ++a)
     for (int b = 0; b < nc_[1]; ++b)
       for (int c = 0; c < nc_[2]; ++c) {
@@ -182,18 +187,28 @@ void CellGrid::forward_pairs(double cutoff, F& f) const {
         const std::uint32_t s0 = cell_start_[cell], s1 = cell_start_[cell + 1];
         if (s0 == s1) continue;
         const int n = forward_ranges(a, b, c, ranges);
-        // ranges[0] starts with this cell: each of its points pairs with the ranks after it.
+        std::size_t candidates = 0;
+        for (int k = 0; k < n; ++k) candidates += ranges[k].t1 - ranges[k].t0;
+        if (hits.size() < candidates) hits.resize(candidates);
+        // ranges[0] starts with this cell: each of its points pairs with the ranks after it. Whether a
+        // candidate is close enough is unpredictable, so every candidate is written and the count advanced
+        // by the outcome (no branch); f then runs over the pairs found.
         for (std::uint32_t s = s0; s < s1; ++s) {
           const Vec3 xi = xs[s];
+          Hit* h = hits.data();
+          std::size_t found = 0;
           for (int k = 0; k < n; ++k) {
             const Range& g = ranges[k];
             for (std::uint32_t t = k == 0 ? s + 1 : g.t0; t < g.t1; ++t) {
               // (x_t - x_s) + shift rounds exactly as min_image does for a pair across the boundary.
               Vec3 d = (xs[t] - xi) + g.shift;
               if (kRound) d = min_image(d, L);
-              if (d.squaredNorm() < c2) f(s, t, d);
+              h[found].d = d;
+              h[found].t = t;
+              found += d.squaredNorm() < c2;
             }
           }
+          for (std::size_t k = 0; k < found; ++k) f(s, h[k].t, h[k].d);
         }
       }
 }
