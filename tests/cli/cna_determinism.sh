@@ -18,6 +18,7 @@ echo "$one" | grep -q '^{"cutoff": 1.25' || fail "single-cutoff JSON does not st
 echo "$one" | grep -q '"margin": null' || fail "periodic margin is not null: $one"
 many=$("$GRANPACK" cna p.h5 --cutoff 1.05,1.255,1.4 --json) || fail "json many"
 echo "$many" | grep -q '^{"cutoffs": \[{"cutoff": 1.05' || fail "multi-cutoff JSON shape: $many"
+echo "$many" | grep -q '{"cutoff": 1.05[0-9]*, "pairs": [0-9]*, "p": {"0": ' || fail "q = 0 missing from p at 1.05: $many"
 strip() { sed 's/, "wall_seconds": [^,}]*//'; }
 middle=$(echo "$many" | sed 's/^{"cutoffs": \[//; s/\], "wall_seconds".*//' | sed 's/}, {/}\n{/g' | sed -n 2p)
 [ "$middle" = "$(echo "$one" | strip)" ] || fail "cutoff 1.255 in a list differs from its single run: $middle vs $one"
