@@ -23,6 +23,7 @@ class CellGrid {
  public:
   // box: periodic side (points must lie in [0, L)), or nullopt for a bounded sample.
   // min_cell_side: the largest cutoff that will be queried. The grid is capped at max_cells cells.
+  // The grid copies what it needs: x may go away afterwards.
   CellGrid(const Points& x, std::optional<double> box, double min_cell_side, std::size_t max_cells = 1u << 24);
 
   int cells_per_side(int axis) const { return nc_[axis]; }
@@ -44,7 +45,7 @@ class CellGrid {
 
   // The same search in rank order: for r = 0, 1, ... and, for each r, increasing s > r, calls f(r, s, d)
   // for every pair with |d| < cutoff, d = sorted_positions()[s] - sorted_positions()[r] (minimum image when
-  // periodic). So the calls list a forward neighbour list (compressed sparse rows) in order, unsorted.
+  // periodic). So the calls spell out forward neighbour lists (compressed sparse rows) in order, with no sorting.
   template <class F>
   void for_each_forward_pair(double cutoff, F&& f) const;
 
