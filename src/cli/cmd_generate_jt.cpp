@@ -1,9 +1,68 @@
-// Placeholder until its issue lands: the command exists (so --help and dispatch are stable) but refuses to run.
+// granpack generate jt: the modified Jodrey-Tory generator's command line (generate/jt/jodrey_tory.hpp).
+#include <chrono>
+#include <cstdio>
+#include <string>
+
 #include "cli/commands.hpp"
+#include "generate/jt/jodrey_tory.hpp"
 #include "util/error.hpp"
+#include "util/json.hpp"
+#include "util/options.hpp"
+#include "util/progress.hpp"
 
 namespace granpack {
 
-int cmd_generate_jt(int, char**) { throw Error("'generate_jt' is not implemented yet"); }
+int cmd_generate_jt(int argc, char** argv) {
+  Options o("granpack generate jt --n N --seed S [--contraction C] [--initial-fraction PHI0] --out F.h5 [--json]",
+            "Modified Jodrey-Tory packing in a periodic cube: N random centres, overlaps pushed apart while the\n"
+            "nominal diameter shrinks, until none remain; rescaled to d = 1. Smaller C: slower, denser.");
+  o.value("--n", "N", "number of spheres (>= 2; the cube must be wider than 2.1 d, about 13 spheres or more)")
+      .value("--seed", "S", "random seed (0 .. 2^64-1)")
+      .value("--contraction", "C",
+             "relative decrease of the nominal packing fraction per sweep, 0 < C < 1 (default " +
+                 format_double(kJtDefaultContraction) + ")")
+      .value("--initial-fraction", "PHI0",
+             "initial nominal packing fraction, 0 < PHI0 <= 1 (default " + format_double(kJtDefaultInitialFraction) +
+                 ")")
+      .value("--out", "F.h5", "output packing (written atomically)")
+      .flag("--json", "print a JSON summary on stdout");
+  if (!o.parse(argc, argv)) return 0;
+  const auto start = std::chrono::steady_clock::now();
+  JtParameters params;
+  const std::int64_t n = o.get_int("--n");
+  if (n < 2) throw UsageError("--n must be at least 2");
+  params.n = std::size_t(n);
+  params.seed = o.get_seed("--seed");
+  params.contraction = o.get_double("--contraction", kJtDefaultContraction);
+  params.initial_fraction = o.get_double("--initial-fraction", kJtDefaultInitialFraction);
+  const std::string out = o.get_string("--out");
+
+  JtResult r;
+  {
+    Progress progress("generate jt");  // its line ends before any warning
+    r = generate_jt(params, [&](const JtStatus& s) {
+      if (!progress.enabled()) return;
+      char detail[160];
+      std::snprintf(detail, sizeof detail, "sweep %ld  phi_out %.5f  phi_in %.5f  pushed %zu%s", s.sweep,
+                    s.phi_out, s.phi_in, s.pushed, s.contracting ? "" : "  (relaxing)");
+      progress.update(-1.0, detail);
+    });
+  }
+  if (!r.contracted)
+    std::fprintf(stderr,
+                 "granpack generate jt: warning: all overlaps were removed at the initial fraction %s before "
+                 "contraction began: --initial-fraction is below what --contraction %s reaches; contracted = false\n",
+                 format_double(params.initial_fraction).c_str(), format_double(params.contraction).c_str());
+  write_packing(out, r.packing);
+  if (o.has("--json")) {
+    Json j = Json::object();
+    r.packing.summary.add_to(j);
+    j.set("contracted", r.contracted);  // a JSON boolean; the HDF5 attribute is 1/0
+    j.set("list_builds", static_cast<long long>(r.list_builds));
+    j.set("wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    print_json(j);
+  }
+  return 0;
+}
 
 }  // namespace granpack

@@ -1,0 +1,60 @@
+// The modified Jodrey-Tory generator: dense random packings of equal spheres in a periodic cube, from random
+// loose (fast contraction) to above random close packing, where crystallites form (slow contraction).
+//
+// Jodrey & Tory (1985), modified as in Anikeenko, Medvedev & Aste (2008):
+//  1. N uniform random centres in a cube of side L; the outer (nominal) diameter d_out starts where the
+//     nominal packing fraction N pi d_out^3 / (6 L^3) equals the initial fraction PHI0; the inner diameter
+//     d_in is the current smallest pair distance (so phi_in <= phi_out).
+//  2. Each sweep pushes every pair closer than d_out apart to d_out (overlap_removal.hpp), then shrinks
+//     d_out by the JT schedule (contraction_schedule.hpp) with rate C.
+//  3. Stop when no pair is closer than d_out (d_in >= d_out), and rescale so that the closest pair is at 1.
+//
+// One addition: the contraction starts at the first sweep that fails to raise d_in, i.e. once the pushes
+// alone stop making progress. Until then the sweeps only relax overlaps at PHI0. If they remove every
+// overlap first, PHI0 was below the density this contraction would have reached: the packing keeps PHI0's
+// density, `contracted` is false, and the caller should warn. In a run started above that density the
+// relaxation stalls within a few sweeps of the random start, so the schedule is JT's from then on.
+#pragma once
+#include <cstdint>
+#include <functional>
+
+#include "io/packing.hpp"
+
+namespace granpack {
+
+constexpr double kJtDefaultContraction = 1e-4;
+// Near the FCC density pi/sqrt(18) = 0.7405, above what any random packing reaches: by default every run
+// contracts.
+constexpr double kJtDefaultInitialFraction = 0.74;
+// Verlet skin, in initial outer diameters.
+constexpr double kJtSkin = 0.5;
+
+struct JtParameters {
+  std::size_t n = 0;
+  std::uint64_t seed = 0;
+  double contraction = kJtDefaultContraction;            // C, 0 < C < 1
+  double initial_fraction = kJtDefaultInitialFraction;   // PHI0, 0 < PHI0 <= 1
+};
+
+// What an observer sees after each sweep (for progress reports).
+struct JtStatus {
+  long sweep;
+  double phi_out, phi_in;   // nominal and actual packing fractions
+  std::size_t pushed;       // pairs pushed apart in the sweep
+  bool contracting;
+};
+
+struct JtResult {
+  Packing packing;   // d = 1, periodic; provenance and summary filled in
+  long sweeps = 0;
+  double packing_fraction = 0;
+  double min_distance = 0;  // closest pair of the stored packing, d (>= 1 - 1e-12)
+  bool contracted = true;
+  std::size_t list_builds = 0;
+};
+
+// Throws UsageError for n < 2, C outside (0, 1), PHI0 outside (0, 1], and Error for a box too small for
+// the periodic images (fewer than ~13 spheres).
+JtResult generate_jt(const JtParameters& params, const std::function<void(const JtStatus&)>& observe = {});
+
+}  // namespace granpack
