@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "generate/jt/contraction_schedule.hpp"
 #include "generate/jt/overlap_removal.hpp"
@@ -27,6 +28,21 @@ void check_parameters(const JtParameters& p) {
     throw UsageError("--initial-fraction must lie in (0, 1], got " + format_double(p.initial_fraction));
 }
 
+// Renumbers the points in cell order, so that the neighbours a sweep visits together sit together in memory
+// (the sweep is several times faster than over randomly numbered points). origin follows the permutation.
+void sort_spatially(Points& x, std::vector<std::uint32_t>& origin, double L, double cell_side) {
+  const CellGrid grid(x, L, cell_side);
+  const auto& order = grid.sorted_index();
+  Points sorted(x.size());
+  std::vector<std::uint32_t> sorted_origin(x.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    sorted[k] = x[order[k]];
+    sorted_origin[k] = origin[order[k]];
+  }
+  x.swap(sorted);
+  origin.swap(sorted_origin);
+}
+
 }  // namespace
 
 JtResult generate_jt(const JtParameters& params, const std::function<void(const JtStatus&)>& observe) {
@@ -48,6 +64,8 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   for (auto& p : x)
     for (int k = 0; k < 3; ++k) p[k] = wrap_coordinate(rng.uniform() * L, L);
 
+  std::vector<std::uint32_t> origin(n);  // origin[k]: which of the random centres x[k] is
+  for (std::size_t i = 0; i < n; ++i) origin[i] = std::uint32_t(i);
   VerletList list(L, skin);
   double phi_out = phi0, d_out = 1.0;
   double previous_d_in = -1.0;
@@ -56,6 +74,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   while (true) {
     if (!list.covers(x, d_out)) {
       for (auto& p : x) p = wrap(p, L);
+      sort_spatially(x, origin, L, d_out + skin);
       list.build(x, d_out);
     }
     const SweepResult s = push_apart_sweep(list, d_out, x);
@@ -80,7 +99,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   Packing& out = r.packing;
   out.box = L * scale;
   out.positions.resize(n);
-  for (std::size_t i = 0; i < n; ++i) out.positions[i] = wrap(Vec3(x[i] * scale), *out.box);
+  for (std::size_t k = 0; k < n; ++k) out.positions[origin[k]] = wrap(Vec3(x[k] * scale), *out.box);
   r.min_distance = closest_pair(out.positions, out.box).distance;
   if (!(r.min_distance >= 1.0 - 1e-12))
     throw Error("jt: internal error: the rescaled packing has a pair at distance " + format_double(r.min_distance));

@@ -9,17 +9,25 @@ SweepResult push_apart_sweep(const VerletList& list, double diameter, Points& x)
   const double d2 = diameter * diameter;
   double min2 = std::numeric_limits<double>::infinity();
   std::size_t pushed = 0;
-  for (const auto& p : list.pairs()) {
-    const Vec3 d = list.separation(x, p);
-    const double r2 = d.squaredNorm();
-    if (r2 < min2) min2 = r2;
-    if (!(r2 < d2)) continue;
-    ++pushed;
-    const double r = std::sqrt(r2);
-    // Coincident centres (never seen with random doubles) are separated along a fixed axis.
-    const Vec3 half = r > 0 ? Vec3((0.5 * (diameter - r) / r) * d) : Vec3(0.5 * diameter, 0, 0);
-    x[p.i] -= half;
-    x[p.j] += half;
+  const std::size_t n = list.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 xi = x[i];  // row i touches x[i] and its partners j > i only
+    const std::uint32_t end = list.row_begin(i + 1);
+    for (std::uint32_t k = list.row_begin(i); k < end; ++k) {
+      const std::uint32_t e = list.entry(k);
+      Vec3& xj = x[VerletList::partner(e)];
+      const Vec3 d = xj - xi + list.image_shift(e);
+      const double r2 = d.squaredNorm();
+      if (r2 < min2) min2 = r2;
+      if (!(r2 < d2)) continue;
+      ++pushed;
+      const double r = std::sqrt(r2);
+      // Coincident centres (never seen with random doubles) are separated along a fixed axis.
+      const Vec3 half = r > 0 ? Vec3((0.5 * (diameter - r) / r) * d) : Vec3(0.5 * diameter, 0, 0);
+      xi -= half;
+      xj += half;
+    }
+    x[i] = xi;
   }
   return {pushed, std::sqrt(min2)};
 }
