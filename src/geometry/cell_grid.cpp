@@ -33,7 +33,6 @@ CellGrid::CellGrid(const Points& x, std::optional<double> box, double min_cell_s
     if (nk < 3) nk = 1;  // an axis has 1 cell or at least 3, so the 27 neighbour cells are distinct
     nc_[k] = nk;
     side_[k] = extent[k] / nk;
-    if (box_ && nk < 3) thin_periodic_ = true;
   }
   const std::size_t cells = std::size_t(nc_[0]) * nc_[1] * nc_[2];
   cell_start_.assign(cells + 1, 0);

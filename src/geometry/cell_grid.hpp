@@ -26,8 +26,6 @@ class CellGrid {
   double cell_side(int axis) const { return side_[axis]; }
   std::size_t cell_count() const { return cell_start_.size() - 1; }
   std::size_t cell_of(const Vec3& p) const;
-  // The point indices grouped by cell, cells in row-major order: a spatially coherent ordering of the points.
-  const std::vector<std::uint32_t>& sorted_index() const { return sorted_; }
 
   // Calls f(i, j, d) once for each unordered pair i < j... (in no particular order) with |d| < cutoff,
   // where d = x[j] - x[i] (minimum image when periodic).
@@ -41,13 +39,7 @@ class CellGrid {
  private:
   std::array<int, 3> cell_coords(const Vec3& p) const;
   std::size_t index(int a, int b, int c) const { return (std::size_t(a) * nc_[1] + b) * nc_[2] + c; }
-  // The cell at offset (da, db, dc) from c, if it exists; *shift (if given) receives the periodic image
-  // (0 or +-L per axis) that brings its points next to c.
-  bool neighbour_cell(const std::array<int, 3>& c, int da, int db, int dc, std::size_t& out,
-                      Vec3* shift = nullptr) const;
-  // x[j] - x[i] through a neighbour cell's image: the minimum image of any pair closer than a cutoff
-  // <= cell side < L/2. Thin axes (one cell) still need the rounding.
-  Vec3 cell_separation(std::uint32_t i, std::uint32_t j, const Vec3& shift) const;
+  bool neighbour_cell(const std::array<int, 3>& c, int da, int db, int dc, std::size_t& out) const;
 
   const Points& x_;
   std::optional<double> box_;
@@ -57,7 +49,6 @@ class CellGrid {
   std::vector<std::uint32_t> cell_start_;  // size cells+1
   std::vector<std::uint32_t> sorted_;      // point indices grouped by cell
   std::vector<std::uint32_t> cell_of_point_;
-  bool thin_periodic_ = false;  // periodic with an axis of fewer than 3 cells
 };
 
 // The smallest distance between two points (minimum image when periodic), with the pair; +inf if n < 2.
@@ -69,31 +60,18 @@ ClosestPair closest_pair(const Points& x, std::optional<double> box);
 
 // ---- implementation of the templates ----
 
-inline bool CellGrid::neighbour_cell(const std::array<int, 3>& c, int da, int db, int dc, std::size_t& out,
-                                     Vec3* shift) const {
+inline bool CellGrid::neighbour_cell(const std::array<int, 3>& c, int da, int db, int dc, std::size_t& out) const {
   int q[3] = {c[0] + da, c[1] + db, c[2] + dc};
   const int d[3] = {da, db, dc};
   for (int k = 0; k < 3; ++k) {
     if (nc_[k] < 3 && d[k] != 0) return false;  // a thin axis is a single cell: all its points are "same cell"
-    double s = 0;
     if (q[k] < 0 || q[k] >= nc_[k]) {
       if (!box_) return false;
-      s = q[k] < 0 ? -*box_ : *box_;  // the neighbour lies across the boundary: its image one side away
       q[k] = (q[k] + nc_[k]) % nc_[k];
     }
-    if (shift) (*shift)[k] = s;
   }
   out = index(q[0], q[1], q[2]);
   return true;
-}
-
-inline Vec3 CellGrid::cell_separation(std::uint32_t i, std::uint32_t j, const Vec3& shift) const {
-  Vec3 d = x_[j] - x_[i];
-  d += shift;  // bit for bit what min_image gives whenever the pair is within the cutoff
-  if (thin_periodic_)
-    for (int k = 0; k < 3; ++k)
-      if (nc_[k] < 3) d[k] -= *box_ * std::nearbyint(d[k] / *box_);
-  return d;
 }
 
 template <class F>
@@ -103,7 +81,6 @@ void CellGrid::for_each_pair(double cutoff, F&& f) const {
   static constexpr int kHalf[13][3] = {{1, 0, 0},  {1, 1, 0},  {0, 1, 0},  {-1, 1, 0}, {1, 0, 1},
                                        {1, 1, 1},  {0, 1, 1},  {-1, 1, 1}, {1, -1, 1}, {0, -1, 1},
                                        {-1, -1, 1}, {-1, 0, 1}, {0, 0, 1}};
-  const Vec3 same_cell = Vec3::Zero();
   for (int a = 0; a < nc_[0]; ++a)
     for (int b = 0; b < nc_[1]; ++b)
       for (int c = 0; c < nc_[2]; ++c) {
@@ -113,20 +90,21 @@ void CellGrid::for_each_pair(double cutoff, F&& f) const {
           const std::uint32_t i = sorted_[s];
           for (std::uint32_t t = s + 1; t < s1; ++t) {
             const std::uint32_t j = sorted_[t];
-            const Vec3 d = cell_separation(i, j, same_cell);
+            Vec3 d = x_[j] - x_[i];
+            if (box_) d = min_image(d, *box_);
             if (d.squaredNorm() < c2) f(i < j ? i : j, i < j ? j : i, i < j ? d : Vec3(-d));
           }
         }
         for (const auto& h : kHalf) {
           std::size_t other;
-          Vec3 shift;
-          if (!neighbour_cell({a, b, c}, h[0], h[1], h[2], other, &shift)) continue;
+          if (!neighbour_cell({a, b, c}, h[0], h[1], h[2], other)) continue;
           const std::uint32_t t0 = cell_start_[other], t1 = cell_start_[other + 1];
           for (std::uint32_t s = s0; s < s1; ++s) {
             const std::uint32_t i = sorted_[s];
             for (std::uint32_t t = t0; t < t1; ++t) {
               const std::uint32_t j = sorted_[t];
-              const Vec3 d = cell_separation(i, j, shift);
+              Vec3 d = x_[j] - x_[i];
+              if (box_) d = min_image(d, *box_);
               if (d.squaredNorm() < c2) f(i < j ? i : j, i < j ? j : i, i < j ? d : Vec3(-d));
             }
           }

@@ -1,6 +1,8 @@
 #include "generate/jt/jodrey_tory.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -32,7 +34,11 @@ void check_parameters(const JtParameters& p) {
 // (the sweep is several times faster than over randomly numbered points). origin follows the permutation.
 void sort_spatially(Points& x, std::vector<std::uint32_t>& origin, double L, double cell_side) {
   const CellGrid grid(x, L, cell_side);
-  const auto& order = grid.sorted_index();
+  std::vector<std::size_t> cell(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) cell[i] = grid.cell_of(x[i]);
+  std::vector<std::uint32_t> order(x.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return cell[a] < cell[b]; });
   Points sorted(x.size());
   std::vector<std::uint32_t> sorted_origin(x.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
@@ -67,6 +73,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   std::vector<std::uint32_t> origin(n);  // origin[k]: which of the random centres x[k] is
   for (std::size_t i = 0; i < n; ++i) origin[i] = std::uint32_t(i);
   VerletList list(L, skin);
+  OverlapRemoval removal;
   double phi_out = phi0, d_out = 1.0;
   double previous_d_in = -1.0;
   bool contracting = false;
@@ -77,7 +84,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
       sort_spatially(x, origin, L, d_out + skin);
       list.build(x, d_out);
     }
-    const SweepResult s = push_apart_sweep(list, d_out, x);
+    const SweepResult s = removal.sweep(list, d_out, x);
     if (s.pushed == 0) break;  // nothing moved: every pair is at least d_out apart
     ++sweeps;
     const double d_in = s.min_distance;
@@ -116,7 +123,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   out.provenance.set("schedule",
                      "phi_out *= 1 - C 2^-j, j = max(0, floor(-log10(phi_out - phi_in))), from the first sweep "
                      "that does not raise d_in");
-  out.provenance.set("moves", "each pair closer than d_out when visited pushed to d_out, Gauss-Seidel sweeps in Verlet-list order");
+  out.provenance.set("moves", "every pair closer than d_out pushed apart along its axis by (d_out - r) / 2 each, all pushes of a sweep from the same configuration, summed per sphere (Jacobi)");
   out.provenance.set("verlet_skin", skin);
   out.provenance.set("rng", "xoshiro256** seeded by splitmix64; uniform = (u64 >> 11) * 2^-53");
   out.summary.set("packing_fraction", r.packing_fraction);

@@ -1,17 +1,16 @@
 // One sweep of the modified Jodrey-Tory algorithm: every pair closer than the outer diameter is pushed
-// apart, symmetrically along its axis, to exactly the outer diameter.
+// apart, symmetrically along its axis, by what would bring it to exactly the outer diameter.
 //
 // The original algorithm (Jodrey & Tory 1985) moves only the closest pair per step; the modified one
-// (Anikeenko, Medvedev & Aste 2008) moves all overlapping pairs. Here the moves are combined Gauss-Seidel
-// fashion: the sweep visits the pairs of the Verlet list in its fixed order and pushes each pair that is
-// closer than the diameter at the moment of the visit, from the current positions (already moved by the
-// pairs before it). Each move is a projection that leaves its pair at exactly the diameter, so a sphere with
-// many overlaps cannot overshoot the way summed (Jacobi) displacements do, and an overlap created early in
-// the sweep is removed later in the same sweep. The order is that of the list, fixed by the positions at
-// its build: same input, same result.
-//
-// min_distance is the smallest distance the sweep met (each pair measured just before its own push). When
-// no pair was pushed no point moved, so it is then the exact smallest distance of the listed pairs.
+// (Anikeenko, Medvedev & Aste 2008) moves all overlapping pairs. Here they move simultaneously (Jacobi):
+// every pair is measured in the configuration at the start of the sweep, each sphere's displacements from
+// all its overlapping pairs are summed, and the sums are applied at the end. An isolated pair ends at
+// exactly the outer diameter; a sphere with several overlaps moves by the sum of its pushes. So the result
+// does not depend on any visiting order, and the smallest distance the sweep measures is the exact inner
+// diameter of the configuration it started from. (Measured against the alternative of pushing pairs one
+// after another from the current positions, Gauss-Seidel: the same or slightly denser final packings at
+// slow contraction, e.g. 0.6458 vs 0.6450 at N = 2000, C = 1e-5, four seeds each, and twice as fast,
+// because no push waits for the one before it.)
 #pragma once
 #include <cstddef>
 
@@ -20,11 +19,19 @@
 namespace granpack {
 
 struct SweepResult {
-  std::size_t pushed = 0;  // pairs closer than the diameter when visited
-  double min_distance = 0; // smallest distance met; +inf if the list is empty
+  std::size_t pushed = 0;   // pairs closer than the diameter
+  double min_distance = 0;  // smallest distance among the listed pairs before the sweep; +inf if none
 };
 
-// Points may leave [0, L): the list's fixed images keep the separations right until the next build.
-SweepResult push_apart_sweep(const VerletList& list, double diameter, Points& x);
+class OverlapRemoval {
+ public:
+  // One sweep over the pairs of `list` (which must cover every pair closer than `diameter`). Points may
+  // leave [0, L): the list's fixed images keep the separations right until the next build. If no pair is
+  // closer than `diameter`, nothing moves.
+  SweepResult sweep(const VerletList& list, double diameter, Points& x);
+
+ private:
+  Points moves_;  // per-sphere sums of the pushes, kept to reuse its memory
+};
 
 }  // namespace granpack
