@@ -19,8 +19,9 @@ TEST_CASE("test_generate_jt_sweep pushes a pair to the diameter about its midpoi
   const SweepResult s = OverlapRemoval().sweep(list, 1.0, x);
   CHECK(s.pushed == 1);
   CHECK(s.min_distance == Approx(0.6).epsilon(1e-15));
-  // A few ulps of 5: the push is one multiply-add per coordinate.
-  CHECK((x[1] - x[0]).norm() == Approx(1.0).epsilon(1e-14));
+  // The pushes aim just past the diameter (kPushMargin), to a few ulps of 5.
+  CHECK((x[1] - x[0]).norm() == Approx(1.0 + kPushMargin).epsilon(1e-14));
+  CHECK((x[1] - x[0]).norm() > 1.0);
   CHECK(((x[1] - x[0]).normalized() - axis).norm() < 1e-14);
   CHECK((0.5 * (x[0] + x[1]) - mid).norm() < 1e-14);
 }
@@ -33,9 +34,9 @@ TEST_CASE("test_generate_jt_sweep pushes across the periodic boundary", "[genera
   const SweepResult s = OverlapRemoval().sweep(list, 1.0, x);
   CHECK(s.pushed == 1);
   CHECK(s.min_distance == Approx(0.4).epsilon(1e-13));
-  CHECK(x[0][0] == Approx(0.4).epsilon(1e-13));  // each moved by (1 - 0.4) / 2 = 0.3, away from the other
-  CHECK(x[1][0] == Approx(9.4).epsilon(1e-14));
-  CHECK(min_image(x[1] - x[0], L).norm() == Approx(1.0).epsilon(1e-13));
+  CHECK(x[0][0] == Approx(0.4).epsilon(1e-11));  // each moved by (1 - 0.4) / 2 = 0.3, away from the other
+  CHECK(x[1][0] == Approx(9.4).epsilon(1e-12));
+  CHECK(min_image(x[1] - x[0], L).norm() == Approx(1.0 + kPushMargin).epsilon(1e-13));
 }
 
 TEST_CASE("test_generate_jt_sweep conserves the centre of mass and leaves a separated set alone", "[generate]") {

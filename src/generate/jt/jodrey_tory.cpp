@@ -75,7 +75,8 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   VerletList list(L, skin);
   OverlapRemoval removal;
   double phi_out = phi0, d_out = 1.0;
-  double previous_d_in = -1.0;
+  double best_d_in = -1.0;
+  long sweeps_since_best = 0;
   bool contracting = false;
   long sweeps = 0;
   while (true) {
@@ -89,8 +90,14 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
     ++sweeps;
     const double d_in = s.min_distance;
     const double phi_in = phi0 * d_in * d_in * d_in;
-    if (!contracting && !(d_in > previous_d_in)) contracting = true;
-    previous_d_in = d_in;
+    if (!contracting) {
+      if (d_in > best_d_in) {
+        best_d_in = d_in;
+        sweeps_since_best = 0;
+      } else if (++sweeps_since_best >= kJtPatience) {
+        contracting = true;
+      }
+    }
     if (observe) observe({sweeps, phi_out, phi_in, s.pushed, contracting});
     if (contracting) {
       phi_out *= contraction_factor(phi_out, phi_in, params.contraction);
@@ -121,8 +128,8 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   out.provenance.set("contraction", params.contraction);
   out.provenance.set("initial_fraction", phi0);
   out.provenance.set("schedule",
-                     "phi_out *= 1 - C 2^-j, j = max(0, floor(-log10(phi_out - phi_in))), from the first sweep "
-                     "that does not raise d_in");
+                     "phi_out *= 1 - C 2^-j, j = max(0, floor(-log10(phi_out - phi_in))), once d_in has not "
+                     "reached a new maximum for " + std::to_string(kJtPatience) + " sweeps");
   out.provenance.set("moves", "every pair closer than d_out pushed apart along its axis by (d_out - r) / 2 each, all pushes of a sweep from the same configuration, summed per sphere (Jacobi)");
   out.provenance.set("verlet_skin", skin);
   out.provenance.set("rng", "xoshiro256** seeded by splitmix64; uniform = (u64 >> 11) * 2^-53");

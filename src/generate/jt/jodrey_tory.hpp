@@ -9,11 +9,13 @@
 //     d_out by the JT schedule (contraction_schedule.hpp) with rate C.
 //  3. Stop when no pair is closer than d_out (d_in >= d_out), and rescale so that the closest pair is at 1.
 //
-// One addition: the contraction starts at the first sweep that fails to raise d_in, i.e. once the pushes
-// alone stop making progress. Until then the sweeps only relax overlaps at PHI0. If they remove every
-// overlap first, PHI0 was below the density this contraction would have reached: the packing keeps PHI0's
-// density, `contracted` is false, and the caller should warn. In a run started above that density the
-// relaxation stalls within a few sweeps of the random start, so the schedule is JT's from then on.
+// One addition: the contraction starts once the pushes alone stop making progress, when d_in has not reached
+// a new maximum for kJtPatience sweeps in a row (d_in, a minimum over all pairs, jitters from sweep to sweep
+// even while it rises). Until then the sweeps only relax the overlaps at PHI0. If they remove every overlap
+// first, PHI0 was below the density this contraction would have reached: the packing keeps PHI0's density
+// (phi >= PHI0, since d_out never moved), `contracted` is false, and the caller should warn. In a run
+// started above that density d_in stalls within a few sweeps of the random start, and the schedule is JT's
+// from then on.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -26,6 +28,8 @@ constexpr double kJtDefaultContraction = 1e-4;
 // Near the FCC density pi/sqrt(18) = 0.7405, above what any random packing reaches: by default every run
 // contracts.
 constexpr double kJtDefaultInitialFraction = 0.74;
+// Sweeps without a new maximum of d_in after which the relaxation counts as stalled and contraction begins.
+constexpr long kJtPatience = 10;
 // Verlet skin, in initial outer diameters.
 constexpr double kJtSkin = 0.5;
 

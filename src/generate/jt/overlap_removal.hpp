@@ -1,11 +1,11 @@
 // One sweep of the modified Jodrey-Tory algorithm: every pair closer than the outer diameter is pushed
-// apart, symmetrically along its axis, by what would bring it to exactly the outer diameter.
+// apart, symmetrically along its axis, by what would bring it to the outer diameter.
 //
 // The original algorithm (Jodrey & Tory 1985) moves only the closest pair per step; the modified one
 // (Anikeenko, Medvedev & Aste 2008) moves all overlapping pairs. Here they move simultaneously (Jacobi):
 // every pair is measured in the configuration at the start of the sweep, each sphere's displacements from
 // all its overlapping pairs are summed, and the sums are applied at the end. An isolated pair ends at
-// exactly the outer diameter; a sphere with several overlaps moves by the sum of its pushes. So the result
+// the outer diameter; a sphere with several overlaps moves by the sum of its pushes. So the result
 // does not depend on any visiting order, and the smallest distance the sweep measures is the exact inner
 // diameter of the configuration it started from. (Measured against the alternative of pushing pairs one
 // after another from the current positions, Gauss-Seidel: the same or slightly denser final packings at
@@ -13,10 +13,16 @@
 // because no push waits for the one before it.)
 #pragma once
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "geometry/verlet_list.hpp"
 
 namespace granpack {
+
+// Pushes aim at diameter * (1 + kPushMargin): aiming at the diameter itself, rounding (~1e-15 relative)
+// leaves half the pushed pairs a hair inside it, to be pushed by nothing again at every later sweep.
+constexpr double kPushMargin = 1e-12;
 
 struct SweepResult {
   std::size_t pushed = 0;   // pairs closer than the diameter
@@ -31,7 +37,11 @@ class OverlapRemoval {
   SweepResult sweep(const VerletList& list, double diameter, Points& x);
 
  private:
-  Points moves_;  // per-sphere sums of the pushes, kept to reuse its memory
+  Points moves_;  // per-sphere sums of the pushes
+  // One row's overlapping pairs: separation, squared distance, partner (scratch, kept to reuse its memory).
+  Points separation_;
+  std::vector<double> distance2_;
+  std::vector<std::uint32_t> partner_;
 };
 
 }  // namespace granpack
