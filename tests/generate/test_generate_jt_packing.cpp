@@ -115,13 +115,13 @@ TEST_CASE("test_generate_jt_packing ends in a few sweeps when the contraction is
 TEST_CASE("test_generate_jt_packing keeps an initial fraction below what the contraction reaches", "[generate]") {
   // At PHI0 = 0.35 the pushes alone remove every overlap (random close packing is near 0.64): the run
   // never contracts, so the outer diameter stays at its start and the final fraction is at least PHI0
-  // (rescaled by a closest pair >= d_out).
+  // (rescaled by a closest pair >= d_out = 1).
   for (double c : {1e-2, 1e-4}) {
     const JtResult r = run(1000, 7, c, 0.35);
     check_valid(r, 1000);
     CHECK_FALSE(r.contracted);
     CHECK(r.packing.summary.get_double("contracted") == 0);
-    CHECK(r.packing_fraction >= 0.35);
+    CHECK(r.packing_fraction >= 0.35 * (1 - 1e-14));  // to the rounding of the box side's cube root
     CHECK(r.packing_fraction < 0.36);  // and barely more: the last sweep lands pairs at d_out
   }
   // Started above what C = 1e-3 reaches (0.618), the same run contracts.
@@ -151,11 +151,14 @@ TEST_CASE("test_generate_jt_packing rejects bad parameters", "[generate]") {
 }
 
 TEST_CASE("test_generate_jt_packing reaches phi 0.646 at N = 2000 with the slowest tested rate", "[generate][slow]") {
+  // Measured at N = 2000, C = 5e-6, seeds 1-4: 0.64642, 0.64675, 0.64658, 0.64716 (mean 0.6467, sd 0.0003):
+  // the mean of two seeds clears 0.646 by 3 of its standard errors; each seed by 1.5 sd of the spread or
+  // more, so a single one is only held to 0.6455.
   double sum = 0;
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     const JtResult r = run(2000, seed, 5e-6);
     check_valid(r, 2000);
-    CHECK(r.packing_fraction >= 0.646);
+    CHECK(r.packing_fraction >= 0.6455);
     sum += r.packing_fraction;
   }
   CHECK(sum / 2 >= 0.646);

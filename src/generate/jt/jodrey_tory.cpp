@@ -1,8 +1,6 @@
 #include "generate/jt/jodrey_tory.hpp"
 
-#include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -34,11 +32,7 @@ void check_parameters(const JtParameters& p) {
 // (the sweep is several times faster than over randomly numbered points). origin follows the permutation.
 void sort_spatially(Points& x, std::vector<std::uint32_t>& origin, double L, double cell_side) {
   const CellGrid grid(x, L, cell_side);
-  std::vector<std::size_t> cell(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) cell[i] = grid.cell_of(x[i]);
-  std::vector<std::uint32_t> order(x.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return cell[a] < cell[b]; });
+  const auto& order = grid.sorted_index();
   Points sorted(x.size());
   std::vector<std::uint32_t> sorted_origin(x.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
