@@ -1,0 +1,45 @@
+# The one style every figure shares: terminal (PDF or PNG, same size and fonts), how a table is read (tab
+# separated, a header line of column names, '#' lines describing the columns), the symbol of each series
+# (the paper's: + arrested LS, x jammed LS, * JT, circles experiments), and helpers to pick one series out
+# of a table. Each figure script loads this first; the workflow sets table, out and term (plot rule).
+if (!exists("term")) term = "pdf"
+if (!exists("width")) width = 3.4
+if (!exists("height")) height = 2.6
+if (term eq "pdf") {
+  set terminal pdfcairo enhanced color font "Helvetica,9" size width, height linewidth 1
+} else {
+  set terminal pngcairo enhanced color font "Helvetica,9" size width*200, height*200 linewidth 1
+}
+set output out
+set datafile separator "\t"
+set datafile columnheaders
+set datafile missing "NaN"
+set encoding utf8
+set border lw 0.8
+set tics nomirror out scale 0.6
+set key top right samplen 1.5 spacing 1.1 font ",8"
+set mxtics 2
+set mytics 2
+set xlabel "packing fraction {/Symbol r}"
+
+# Series: colour and symbol (pt 1 +, 2 x, 3 *, 6 open circle, 5 filled square).
+set style line 1 lc rgb "#009E73" pt 1 ps 0.7 lw 1.0   # ls_arrested
+set style line 2 lc rgb "#0072B2" pt 2 ps 0.7 lw 1.0   # ls_jammed
+set style line 3 lc rgb "#D55E00" pt 3 ps 0.7 lw 1.0   # jt
+set style line 4 lc rgb "#000000" pt 6 ps 0.8 lw 1.0   # experiment
+set style line 5 lc rgb "#CC79A7" pt 5 ps 0.7 lw 1.0   # poisson
+set style line 9 lc rgb "#999999" dt 2 lw 0.8          # reference lines
+# A palette for lines of one family (each N, each cutoff, each q).
+array family[8] = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442"]
+array family_pt[8] = [2, 1, 6, 4, 8, 10, 12, 3]
+
+# One series' value of a column, NaN on the other series' rows (gnuplot skips NaN points).
+is(s) = strcol("series") eq s
+pick(s, name) = is(s) ? column(name) : NaN
+# The same, keeping only rows where column `key` equals v (each N of a global table, each cutoff).
+pickwhere(s, key, v, name) = (is(s) && abs(column(key) - v) <= 1e-9 * abs(v)) ? column(name) : NaN
+
+# The RLP and RCP lines (set by the workflow from the config: lines.rlp, lines.rcp).
+if (!exists("rlp")) rlp = 0.555
+if (!exists("rcp")) rcp = 0.645
+mark_transitions() = sprintf("set arrow 101 from %g, graph 0 to %g, graph 1 nohead ls 9 front; set arrow 102 from %g, graph 0 to %g, graph 1 nohead ls 9 front", rlp, rlp, rcp, rcp)

@@ -1,0 +1,90 @@
+# The workflow's configuration: what every profile shares. A profile (workflow/config/profiles/NAME.yaml,
+# chosen with --config profile=NAME, default "default") overrides the sizes, run counts and precision
+# targets; command-line --config values override both. Checked against workflow/schemas/config.schema.yaml.
+# Units: lengths in sphere diameters d, volumes in d^3; growth rates G in the Skoge et al. (2006) units
+# (radius growth per unit time in box sides, <v^2> = 1); JT contraction C per step (README of granpack).
+
+profile: default
+
+# Every packing's seed is derived from this one and the packing's identity (kind, N, rate, replicate):
+# seed = first 63 bits of sha256("<seed>/<kind>/<identity>"), so a packing is the same file whichever
+# figure or profile asks for it, and no two packings share initial conditions.
+seed: 2008
+
+granpack: build/bin/granpack
+
+# The smallest Voronoi cell of an equal-sphere packing: the regular dodecahedron around the grain (d^3).
+vmin: 0.693786
+
+# Bootstrap over replicates (resampling packings, not cells): standard errors and transition intervals.
+# Python's random.Random (Mersenne Twister, a fixed algorithm) seeded per statistic: same numbers everywhere.
+bootstrap:
+  resamples: 1000
+  seed: 1
+
+cna:
+  cutoff: 1.255                   # d; the paper's threshold (Hales' "near" distance)
+  sweep: [1.05, 1.1, 1.15, 1.2, 1.255, 1.3, 1.35, 1.4]   # the paper: features hold from 1.05 to 1.4
+
+voronoi:
+  margin: 2.0                     # d; bounded samples: grains closer than this to the hull get no cell
+
+# The paper's reference lines (fig2 and the transition claims).
+lines:
+  rlp: 0.555
+  rcp: 0.645
+
+# Experimental samples. Each is imported with its own geometry, checked against its sha256 first (and
+# against a SHA256SUMS file beside it, when given). A missing file is reported in the log and in every
+# figure table ("missing" rows), never replaced. sha256: null means "not known yet": the file is then
+# refused if present (fill in its checksum to use it).
+experiments:
+  - name: finney1970
+    label: Finney (1970)
+    path: ../shared/data/finney1970/centres.txt
+    sha256: 14f550dbc6636544ce883745aecff1ca1bfc42edbb13931c24fb0e3f84e0fe8e
+    sums: ../shared/data/finney1970/SHA256SUMS
+    boundary: bounded
+    diameter: 2                   # file units: radius 1
+    columns: index,x,y,z
+  # The paper's six tomographic samples of acrylic beads (AAS database); not public here.
+  - {name: anu_a, label: ANU sample A, path: ../shared/data/anu/A.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_b, label: ANU sample B, path: ../shared/data/anu/B.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_c, label: ANU sample C, path: ../shared/data/anu/C.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_d, label: ANU sample D, path: ../shared/data/anu/D.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_e, label: ANU sample E, path: ../shared/data/anu/E.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_f, label: ANU sample F, path: ../shared/data/anu/F.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+
+# Where each method fails, run as workflow jobs (the stability table and figure).
+stability:
+  fcc:                            # FCC lattice, 4 * cells^3 grains, jittered uniformly by +-eps (d) per coordinate
+    cells: 10
+    jitters: [0.0, 1.0e-15, 1.0e-14, 1.0e-13, 1.0e-12, 1.0e-11, 1.0e-10, 1.0e-9, 1.0e-8, 1.0e-7, 1.0e-6]
+    tolerance: 1.0e-9             # relative: a cell is wrong when |V - d^3/sqrt 2| exceeds this times d^3/sqrt 2
+    seed: 7
+  ls_pressure:                    # LS stopped at increasing reduced pressure: density, gaps, overlaps
+    n: 200
+    rate: 0.05
+    pressures: [1.0e+3, 1.0e+6, 1.0e+9, 1.0e+12, 1.0e+14, 1.0e+16]
+  jt_contraction:                 # JT at contraction rates from slow to far too fast
+    n: 500
+    contractions: [1.0e-4, 1.0e-3, 1.0e-2, 0.1, 0.5, 0.9]
+
+# The cost model (CPU seconds per grain of one job, and memory), from the benchmarks (make bench and this
+# workflow's own results/timing/): it sizes the profiles (README, "Sizing") and gives the SLURM profile its
+# per-job time and memory. Between the tabulated rates it interpolates log-log.
+cost:
+  ls_jammed:                      # to jam (p > 1e12) at rate G
+    rates:             [500.0, 0.05, 0.0232, 0.0032, 0.00001]
+    seconds_per_grain: [2.0e-4, 1.0e-3, 2.2e-3, 1.5e-2, 4.3]
+  ls_arrested:                    # to reach phi at rate G (scales with 1/G at fixed phi)
+    rate: 0.001
+    fractions:         [0.1, 0.3, 0.45, 0.55]
+    seconds_per_grain: [1.0e-4, 1.0e-3, 3.0e-3, 6.0e-3]
+  jt:                             # to finish at contraction C
+    contractions:      [0.01, 0.0001, 0.00001]
+    seconds_per_grain: [5.0e-4, 5.0e-3, 5.0e-2]
+  voronoi_seconds_per_grain: 1.0e-5
+  cna_seconds_per_grain: 3.0e-6
+  memory_mb: {base: 200, per_grain_kb: 4}
+  runtime_safety: 3               # SLURM time limit = safety x estimate, at least 5 minutes

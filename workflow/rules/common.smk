@@ -1,0 +1,317 @@
+# What every rule file shares: the merged and validated configuration, the names of things (one path
+# scheme for every packing, so a packing is one file whichever figure asks for it), seeds derived from those
+# names, and the lists of targets each figure needs. Functions only: the rules live in the stage files.
+import hashlib
+import math
+import json
+import sys
+from pathlib import Path
+
+import yaml
+from snakemake.logging import logger
+from snakemake.utils import validate
+
+if not Path("workflow", "Snakefile").is_file():
+    sys.exit("granpack workflow: run snakemake from the repository root (where workflow/Snakefile is)")
+
+
+# --- configuration: base <- profile <- command line ---------------------------------------------------------
+def _merged(base, over):
+    out = dict(base)
+    for key, value in over.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = _merged(out[key], value)
+        else:
+            out[key] = value
+    return out
+
+
+PROFILE = str(config.get("profile", "default"))
+_profile_file = Path(workflow.basedir, "config", "profiles", f"{PROFILE}.yaml")
+if not _profile_file.is_file():
+    sys.exit(f"granpack workflow: unknown profile '{PROFILE}' (no {_profile_file})")
+with open(_profile_file, encoding="utf-8") as _f:
+    _profile = yaml.safe_load(_f) or {}
+_all = _merged(_merged(dict(config), _profile), workflow.overwrite_config)
+config.clear()
+config.update(_all)
+validate(config, "../schemas/config.schema.yaml")
+
+GRANPACK = config["granpack"]
+JOB = "workflow/scripts/job.sh"
+PYTHON = sys.executable  # Debian's /usr/bin/python3 (snakemake's own), never the python3 on PATH
+S = config["static"]
+GL = config["global"]
+SP = config["speed"]
+ST = config["stability"]
+
+
+def fmt(x):
+    """The canonical text of a parameter in paths and on granpack's command line (shortest %g form)."""
+    text = format(float(x), "g")
+    if float(text) != float(x):
+        sys.exit(f"granpack workflow: parameter {x!r} needs more than 6 significant digits")
+    return text
+
+
+def seed(identity):
+    """A 63-bit seed from the base seed and a packing's identity (its path below results/packings)."""
+    digest = hashlib.sha256(f"{config['seed']}/{identity}".encode()).digest()
+    return int.from_bytes(digest[:8], "big") >> 1
+
+
+def sums(kind, stem):
+    """The sidecar of the job of KIND (packings, voronoi, cna, tables, ...) that made STEM's files."""
+    return f"results/sha256/{kind}/{stem}.sha256"
+
+
+def timing(kind, stem, ext="tsv"):
+    return f"results/timing/{kind}/{stem}.{ext}"
+
+
+# --- the packings: one name per packing ---------------------------------------------------------------------
+def ls_stem(n, g, rep):
+    return f"ls/n{n}/g{fmt(g)}/r{rep}"
+
+
+def lsa_stem(n, g, phi, rep):
+    return f"lsa/n{n}/g{fmt(g)}/phi{fmt(phi)}/r{rep}"
+
+
+def jt_stem(n, c, rep):
+    return f"jt/n{n}/c{fmt(c)}/r{rep}"
+
+
+def poisson_stem(n, rep):
+    return f"poisson/n{n}/r{rep}"
+
+
+def exp_stem(name):
+    return f"exp/{name}"
+
+
+def reps(count):
+    return range(1, count + 1)
+
+
+def packing(stem):
+    return f"results/packings/{stem}.h5"
+
+
+def analysis(stem, what):
+    return f"results/analysis/{stem}.{what}.json"
+
+
+# --- experiments: present ones are used, missing ones reported ----------------------------------------------
+EXPERIMENTS = {e["name"]: e for e in config["experiments"]}
+PRESENT = [e["name"] for e in config["experiments"] if Path(e["path"]).is_file()]
+MISSING = [e["name"] for e in config["experiments"] if e["name"] not in PRESENT]
+if MISSING:
+    logger.warning("granpack workflow: experimental samples missing (reported as missing in the figure tables, "
+                   "not replaced): " + ", ".join(f"{m} ({EXPERIMENTS[m]['path']})" for m in MISSING))
+
+
+# --- the static series: per point, the packings that are its replicates -------------------------------------
+def static_points():
+    """[{series, point, rho_hint, stems}]: every point of figs 1-5 and the entropy figure."""
+    n = S["n"]
+    pts = []
+    for g in S["ls_jammed"]["rates"]:
+        pts.append(dict(series="ls_jammed", point=fmt(g),
+                        stems=[ls_stem(n, g, r) for r in reps(S["ls_jammed"]["replicates"])]))
+    a = S["ls_arrested"]
+    for phi in a["fractions"]:
+        pts.append(dict(series="ls_arrested", point=fmt(phi),
+                        stems=[lsa_stem(n, a["rate"], phi, r) for r in reps(a["replicates"])]))
+    for c in S["jt"]["contractions"]:
+        pts.append(dict(series="jt", point=fmt(c),
+                        stems=[jt_stem(S["jt"]["n"], c, r) for r in reps(S["jt"]["replicates"])]))
+    pts.append(dict(series="poisson", point="0",
+                    stems=[poisson_stem(S["poisson"]["n"], r) for r in reps(S["poisson"]["replicates"])]))
+    for name in PRESENT:
+        pts.append(dict(series="experiment", point=name, stems=[exp_stem(name)]))
+    return pts
+
+
+def missing_points():
+    return [dict(series="experiment", point=name, label=EXPERIMENTS[name]["label"],
+                 path=EXPERIMENTS[name]["path"]) for name in MISSING]
+
+
+def cna_stems():
+    """Every static packing but Poisson points (p(q) and Delta have no finite rho -> 0 value)."""
+    return [s for p in static_points() if p["series"] != "poisson" for s in p["stems"]]
+
+
+def sweep_stems():
+    """The cutoff-sweep figure: the first sweep_replicates replicates of each point with a p(q)."""
+    k = S["sweep_replicates"]
+    return [s for p in static_points() if p["series"] != "poisson" for s in p["stems"][:k]]
+
+
+def distribution_stems():
+    """One packing (the first replicate) per selector 'series:point' of static.distributions."""
+    out = []
+    by_key = {(p["series"], p["point"]): p for p in static_points()}
+    for sel in S["distributions"]:
+        series, _, point = sel.partition(":")
+        if series == "exp":
+            if point in MISSING:
+                continue  # reported as missing in the table
+            series = "experiment"
+        elif series == "poisson":
+            point = "0"
+        else:
+            point = fmt(point)
+        if (series, point) not in by_key:
+            sys.exit(f"granpack workflow: static.distributions names {sel}, which is not a point of this profile")
+        out.append(dict(selector=sel, series=series, point=point, stem=by_key[(series, point)]["stems"][0]))
+    return out
+
+
+# --- global fluctuations: many independent jammed runs per (N, rate) -----------------------------------------
+def global_points():
+    return [dict(n=n, rate=fmt(g), stems=[ls_stem(n, g, r) for r in reps(GL["runs"])])
+            for n in GL["sizes"] for g in GL["rates"]]
+
+
+# --- the speed-against-accuracy choices ---------------------------------------------------------------------
+def speed_sets():
+    """[{choice, setting, stems, quantity}]: each setting of each choice the workflow makes, with the packings
+    whose replicate scatter and CPU time give its error and cost."""
+    out = []
+    a = SP["arrest_rates"]
+    for g in a["rates"]:
+        out.append(dict(choice="growth_rate", setting=fmt(g), quantity="k_moment",
+                        stems=[lsa_stem(S["n"], g, a["fraction"], r) for r in reps(a["replicates"])]))
+    z = SP["sizes"]
+    for n in z["sizes"]:
+        stems = [ls_stem(n, z["rate"], r) for r in reps(z["replicates"])]
+        out.append(dict(choice="n", setting=str(n), quantity="k_moment", stems=stems))
+        out.append(dict(choice="estimator_moment", setting=str(n), quantity="k_moment", stems=stems))
+        out.append(dict(choice="estimator_mle", setting=str(n), quantity="k_mle", stems=stems))
+    r = SP["runs"]
+    if max(r["counts"]) > GL["runs"]:
+        sys.exit("granpack workflow: speed.runs.counts exceeds global.runs")
+    for m in r["counts"]:
+        out.append(dict(choice="runs", setting=str(m), quantity="sigma_n_over_sqrt_n",
+                        stems=[ls_stem(r["n"], r["rate"], i) for i in reps(m)]))
+    return out
+
+
+def speed_analysed_stems():
+    """Packings of the speed sets whose k is needed (not the global runs: their statistic is the box volume)."""
+    return sorted({s for x in speed_sets() if x["choice"] != "runs" for s in x["stems"]})
+
+
+def operating_points():
+    """Each profile's setting of each choice (read from its profile file), for marking on the speed chart."""
+    out = []
+    for name in ("smoke", "default", "paper"):
+        with open(Path(workflow.basedir, "config", "profiles", f"{name}.yaml"), encoding="utf-8") as f:
+            prof = _merged(dict(config), yaml.safe_load(f) or {})
+        st, gl = prof["static"], prof["global"]
+        out += [dict(profile=name, choice="growth_rate", setting=fmt(st["ls_arrested"]["rate"]),
+                     replicates=st["ls_arrested"]["replicates"]),
+                dict(profile=name, choice="n", setting=str(st["n"]), replicates=st["ls_jammed"]["replicates"]),
+                dict(profile=name, choice="estimator_moment", setting=str(st["n"]),
+                     replicates=st["ls_jammed"]["replicates"]),
+                dict(profile=name, choice="runs", setting=str(gl["runs"]), replicates=gl["runs"])]
+    return out
+
+
+# --- everything the figures need -----------------------------------------------------------------------------
+def all_static_stems():
+    return sorted({s for p in static_points() for s in p["stems"]})
+
+
+def all_global_stems():
+    return sorted({s for p in global_points() for s in p["stems"]})
+
+
+def voronoi_stems():
+    return sorted(set(all_static_stems()) | set(speed_analysed_stems()))
+
+
+def json_param(obj):
+    """A params value the aggregation scripts read back (rerun when it changes)."""
+    return json.dumps(obj, sort_keys=True)
+
+
+def granpack_sources():
+    """What the granpack executable is built from: a change here rebuilds it (and reruns what it made)."""
+    files = [p for p in Path("src").rglob("*") if p.is_file() and "__pycache__" not in p.parts]
+    return sorted(str(p) for p in files) + ["CMakeLists.txt"]
+
+
+WILDCARDS = dict(n=r"\d+", rep=r"\d+", g=r"[0-9.e+-]+", phi=r"[0-9.e+-]+", c=r"[0-9.e+-]+",
+                 name=r"[a-z0-9_]+", stem=r"(ls|lsa|jt|poisson|exp)/[A-Za-z0-9_./+-]+")
+
+
+def import_options(e):
+    """granpack import's geometry options for an experimental sample."""
+    opts = ["--bounded"] if e["boundary"] == "bounded" else ["--periodic", fmt(e["box"])]
+    opts += ["--diameter", fmt(e["diameter"])]
+    if "columns" in e:
+        opts += ["--columns", e["columns"]]
+    return " ".join(opts)
+
+
+# --- the cost model: CPU seconds of one job (README "Sizing"; SLURM time and memory) -------------------------
+def _loglog(xs, ys, x):
+    """Interpolate log y against log x through the tabulated points, extrapolating the end segments."""
+    pts = sorted(zip(map(math.log, xs), map(math.log, ys)))
+    lx = math.log(x)
+    i = 1
+    while i < len(pts) - 1 and lx > pts[i][0]:
+        i += 1
+    (x0, y0), (x1, y1) = pts[i - 1], pts[i]
+    return math.exp(y0 + (y1 - y0) * (lx - x0) / (x1 - x0))
+
+
+def cpu_seconds(kind, n, param=None, phi=None):
+    c = config["cost"]
+    if kind == "ls":
+        return n * _loglog(c["ls_jammed"]["rates"], c["ls_jammed"]["seconds_per_grain"], param)
+    if kind == "lsa":
+        a = c["ls_arrested"]
+        per = _loglog(a["fractions"], a["seconds_per_grain"], phi)
+        return n * per * a["rate"] / param
+    if kind == "jt":
+        return n * _loglog(c["jt"]["contractions"], c["jt"]["seconds_per_grain"], param)
+    if kind == "voronoi":
+        return n * c["voronoi_seconds_per_grain"]
+    if kind == "cna":
+        return n * c["cna_seconds_per_grain"]
+    return 1.0
+
+
+def runtime_min(kind, n, param=None, phi=None):
+    est = cpu_seconds(kind, n, param, phi) * config["cost"]["runtime_safety"]
+    return max(5, math.ceil(est / 60))
+
+
+def memory_mb(kind, n):
+    m = config["cost"]["memory_mb"]
+    return math.ceil(m["base"] + n * m["per_grain_kb"] / 1024)
+
+
+def margin_option(stem):
+    """Bounded samples (the experiments) get the margin rule; periodic packings have no boundary."""
+    return f"--margin {fmt(config['voronoi']['margin'])}" if stem.startswith("exp/") else ""
+
+
+def grains(stem):
+    """N of a packing from its name (experiments: a generous default for resources)."""
+    part = stem.split("/")[1]
+    return int(part[1:]) if part.startswith("n") and part[1:].isdigit() else 200000
+
+
+def plot_vars(fig):
+    """gnuplot variables a figure script needs beyond its table (the reference lines, the lists it loops over)."""
+    v = [f"rlp={config['lines']['rlp']}", f"rcp={config['lines']['rcp']}"]
+    if fig in ("fig6_sigmaN", "fig7_global"):
+        v.append("sizes='" + " ".join(str(n) for n in GL["sizes"]) + "'")
+    if fig == "fig_cutoffs":
+        v.append("cutoffs='" + " ".join(fmt(c) for c in config["cna"]["sweep"]) + "'")
+    return "; ".join(v)

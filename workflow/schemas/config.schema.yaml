@@ -1,0 +1,229 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  The workflow's configuration after merging workflow/config/config.yaml, the chosen profile and --config.
+  Checked by validate() in workflow/rules/common.smk before any rule is defined.
+type: object
+additionalProperties: false
+required: [profile, seed, granpack, vmin, bootstrap, cna, voronoi, lines, experiments, stability,
+           precision, static, global, speed, cost]
+
+$defs:
+  count: {type: integer, minimum: 1}
+  size: {type: integer, minimum: 2}
+  rate: {type: number, exclusiveMinimum: 0}
+  fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.74}
+  rates: {type: array, items: {$ref: "#/$defs/rate"}, minItems: 1, uniqueItems: true}
+  sizes: {type: array, items: {$ref: "#/$defs/size"}, minItems: 1, uniqueItems: true}
+  target:
+    type: object
+    additionalProperties: false
+    required: [quantity, se, relative]
+    properties:
+      quantity: {type: string}
+      se: {type: number, exclusiveMinimum: 0}
+      relative: {type: boolean}
+
+properties:
+  profile: {type: string, enum: [smoke, default, paper]}
+  seed: {type: integer, minimum: 0}
+  granpack: {type: string}
+  vmin: {type: number, exclusiveMinimum: 0}
+  bootstrap:
+    type: object
+    additionalProperties: false
+    required: [resamples, seed]
+    properties:
+      resamples: {type: integer, minimum: 100}
+      seed: {type: integer, minimum: 0}
+  cna:
+    type: object
+    additionalProperties: false
+    required: [cutoff, sweep]
+    properties:
+      cutoff: {type: number, minimum: 1.0, maximum: 2.0}
+      sweep: {type: array, items: {type: number, minimum: 1.0, maximum: 2.0}, minItems: 2, uniqueItems: true}
+  voronoi:
+    type: object
+    additionalProperties: false
+    required: [margin]
+    properties:
+      margin: {type: number, minimum: 0}
+  lines:
+    type: object
+    additionalProperties: false
+    required: [rlp, rcp]
+    properties:
+      rlp: {$ref: "#/$defs/fraction"}
+      rcp: {$ref: "#/$defs/fraction"}
+  experiments:
+    type: array
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, label, path, sha256, boundary, diameter]
+      properties:
+        name: {type: string, pattern: "^[a-z0-9_]+$"}
+        label: {type: string}
+        path: {type: string}
+        sha256: {type: [string, "null"], pattern: "^[0-9a-f]{64}$"}
+        sums: {type: string}
+        boundary: {type: string, enum: [bounded, periodic]}
+        box: {type: number, exclusiveMinimum: 0}
+        diameter: {type: number, exclusiveMinimum: 0}
+        columns: {type: string, pattern: "^[a-z_]+(,[a-z_]+)+$"}
+  stability:
+    type: object
+    additionalProperties: false
+    required: [fcc, ls_pressure, jt_contraction]
+    properties:
+      fcc:
+        type: object
+        additionalProperties: false
+        required: [cells, jitters, tolerance, seed]
+        properties:
+          cells: {type: integer, minimum: 3}
+          jitters: {type: array, items: {type: number, minimum: 0, maximum: 0.01}, minItems: 1, uniqueItems: true}
+          tolerance: {type: number, exclusiveMinimum: 0}
+          seed: {type: integer, minimum: 0}
+      ls_pressure:
+        type: object
+        additionalProperties: false
+        required: [n, rate, pressures]
+        properties:
+          n: {$ref: "#/$defs/size"}
+          rate: {$ref: "#/$defs/rate"}
+          pressures: {type: array, items: {type: number, exclusiveMinimum: 1}, minItems: 1, uniqueItems: true}
+      jt_contraction:
+        type: object
+        additionalProperties: false
+        required: [n, contractions]
+        properties:
+          n: {$ref: "#/$defs/size"}
+          contractions: {$ref: "#/$defs/rates"}
+  precision:
+    type: object
+    additionalProperties: false
+    required: [fig1_pq, fig2_delta, fig3_sigma, fig4_k, fig5_chi, fig6_sigmaN, fig7_global]
+    properties:
+      fig1_pq: {$ref: "#/$defs/target"}
+      fig2_delta: {$ref: "#/$defs/target"}
+      fig3_sigma: {$ref: "#/$defs/target"}
+      fig4_k: {$ref: "#/$defs/target"}
+      fig5_chi: {$ref: "#/$defs/target"}
+      fig6_sigmaN: {$ref: "#/$defs/target"}
+      fig7_global: {$ref: "#/$defs/target"}
+  static:
+    type: object
+    additionalProperties: false
+    required: [n, ls_jammed, ls_arrested, jt, poisson, sweep_replicates, distributions]
+    properties:
+      n: {$ref: "#/$defs/size"}
+      ls_jammed:
+        type: object
+        additionalProperties: false
+        required: [rates, replicates]
+        properties:
+          rates: {$ref: "#/$defs/rates"}
+          replicates: {type: integer, minimum: 2}
+      ls_arrested:
+        type: object
+        additionalProperties: false
+        required: [rate, fractions, replicates]
+        properties:
+          rate: {$ref: "#/$defs/rate"}
+          fractions: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 0.58}, minItems: 1, uniqueItems: true}
+          replicates: {type: integer, minimum: 2}
+      jt:
+        type: object
+        additionalProperties: false
+        required: [n, contractions, replicates]
+        properties:
+          n: {$ref: "#/$defs/size"}
+          contractions: {$ref: "#/$defs/rates"}
+          replicates: {type: integer, minimum: 2}
+      poisson:
+        type: object
+        additionalProperties: false
+        required: [n, replicates]
+        properties:
+          n: {$ref: "#/$defs/size"}
+          replicates: {type: integer, minimum: 2}
+      sweep_replicates: {$ref: "#/$defs/count"}
+      distributions:
+        type: array
+        items: {type: string, pattern: "^(poisson|ls_jammed:[0-9.e+-]+|ls_arrested:[0-9.e+-]+|jt:[0-9.e+-]+|exp:[a-z0-9_]+)$"}
+  global:
+    type: object
+    additionalProperties: false
+    required: [sizes, rates, runs]
+    properties:
+      sizes: {$ref: "#/$defs/sizes"}
+      rates: {$ref: "#/$defs/rates"}
+      runs: {type: integer, minimum: 3}
+  speed:
+    type: object
+    additionalProperties: false
+    required: [arrest_rates, sizes, runs]
+    properties:
+      arrest_rates:
+        type: object
+        additionalProperties: false
+        required: [fraction, rates, replicates]
+        properties:
+          fraction: {$ref: "#/$defs/fraction"}
+          rates: {$ref: "#/$defs/rates"}
+          replicates: {type: integer, minimum: 2}
+      sizes:
+        type: object
+        additionalProperties: false
+        required: [rate, sizes, replicates]
+        properties:
+          rate: {$ref: "#/$defs/rate"}
+          sizes: {$ref: "#/$defs/sizes"}
+          replicates: {type: integer, minimum: 2}
+      runs:
+        type: object
+        additionalProperties: false
+        required: [n, rate, counts]
+        properties:
+          n: {$ref: "#/$defs/size"}
+          rate: {$ref: "#/$defs/rate"}
+          counts: {type: array, items: {type: integer, minimum: 2}, minItems: 2, uniqueItems: true}
+  cost:
+    type: object
+    additionalProperties: false
+    required: [ls_jammed, ls_arrested, jt, voronoi_seconds_per_grain, cna_seconds_per_grain, memory_mb,
+               runtime_safety]
+    properties:
+      ls_jammed:
+        type: object
+        additionalProperties: false
+        required: [rates, seconds_per_grain]
+        properties:
+          rates: {$ref: "#/$defs/rates"}
+          seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
+      ls_arrested:
+        type: object
+        additionalProperties: false
+        required: [rate, fractions, seconds_per_grain]
+        properties:
+          rate: {$ref: "#/$defs/rate"}
+          fractions: {type: array, items: {$ref: "#/$defs/fraction"}}
+          seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
+      jt:
+        type: object
+        additionalProperties: false
+        required: [contractions, seconds_per_grain]
+        properties:
+          contractions: {$ref: "#/$defs/rates"}
+          seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
+      voronoi_seconds_per_grain: {type: number, exclusiveMinimum: 0}
+      cna_seconds_per_grain: {type: number, exclusiveMinimum: 0}
+      memory_mb:
+        type: object
+        additionalProperties: false
+        required: [base, per_grain_kb]
+        properties:
+          base: {type: number, minimum: 0}
+          per_grain_kb: {type: number, minimum: 0}
+      runtime_safety: {type: number, minimum: 1}

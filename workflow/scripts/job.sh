@@ -1,0 +1,88 @@
+#!/bin/bash
+# How every workflow job that runs an executable touches files, in one place, so that no rule can forget it:
+#   1. before running, check each input against the sha256 sidecar written when it was made (a changed or
+#      corrupted intermediate stops the job with its name, instead of flowing silently into a figure);
+#   2. run the command under GNU time (exact CPU seconds and peak memory of this process tree, for the
+#      speed-against-accuracy chart; snakemake's benchmark: samples CPU only every 30 s);
+#   3. capture its stdout atomically (temporary + rename) and, for granpack's JSON, move the keys that differ
+#      between identical runs (wall_seconds, *_per_second) out into the timing record;
+#   4. on success, write the sidecar of the outputs: sha256sum lines with repository-relative paths.
+# A job killed at any point leaves either complete files or temporaries that snakemake's incomplete
+# marking and the next run discard; a sidecar is written last, so a file without one is never trusted.
+#
+# usage: job.sh [--check SUMS]... [--stdout FILE [--timing FILE]] [--rusage FILE]
+#               [--seal SUMS --sealed FILE...] [--allow-failure STATUS] -- COMMAND [ARGS...]
+#   --allow-failure STATUS  a failing COMMAND is a result, not an error (where methods fail): its exit
+#                           status and last stderr line go to STATUS (JSON), the job succeeds, and only the
+#                           --sealed files that exist are sealed.
+set -euo pipefail
+here=$(dirname "$0")
+checks=() sealed=() stdout= timing= rusage= seal= allow=
+while [ $# -gt 0 ]; do
+  case $1 in
+    --check) checks+=("$2"); shift 2 ;;
+    --stdout) stdout=$2; shift 2 ;;
+    --timing) timing=$2; shift 2 ;;
+    --rusage) rusage=$2; shift 2 ;;
+    --seal) seal=$2; shift 2 ;;
+    --sealed) sealed+=("$2"); shift 2 ;;
+    --allow-failure) allow=$2; shift 2 ;;
+    --) shift; break ;;
+    *) echo "job.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+[ $# -gt 0 ] || { echo "job.sh: no command" >&2; exit 2; }
+[ -z "$timing" ] || [ -n "$stdout" ] || { echo "job.sh: --timing needs --stdout" >&2; exit 2; }
+
+for s in "${checks[@]}"; do
+  "$here/sums.sh" check "$s"
+done
+
+tmp_out=${stdout:+$stdout.tmp.$$}
+tmp_err=$(mktemp)
+cleanup() { rm -f "$tmp_err" ${tmp_out:+"$tmp_out"} ${rusage:+"$rusage.tmp.$$"}; }
+trap cleanup EXIT
+for f in "$stdout" "$timing" "$rusage" "$seal" "$allow"; do [ -z "$f" ] || mkdir -p "$(dirname "$f")"; done
+
+timer=()
+[ -z "$rusage" ] || timer=(command time -f '%e\t%U\t%S\t%M' -o "$rusage.tmp.$$")
+set +e
+if [ -n "$stdout" ]; then
+  "${timer[@]}" "$@" > "$tmp_out" 2> >(tee "$tmp_err" >&2)
+else
+  "${timer[@]}" "$@" 2> >(tee "$tmp_err" >&2)
+fi
+status=$?
+set -e
+wait  # the stderr tee
+if [ -n "$rusage" ] && [ -s "$rusage.tmp.$$" ]; then
+  # GNU time prefixes a line when the command fails; the record is its last line.
+  { printf 'wall_s\tuser_s\tsys_s\tmax_rss_kb\n'; tail -n 1 "$rusage.tmp.$$"; } > "$rusage.tmp2.$$"
+  mv "$rusage.tmp2.$$" "$rusage"
+fi
+if [ $status -ne 0 ] && [ -z "$allow" ]; then
+  echo "job.sh: command failed with status $status: $*" >&2
+  exit $status
+fi
+if [ -n "$allow" ]; then
+  "$here/status_json.py" "$status" "$tmp_err" > "$allow.tmp.$$"
+  mv "$allow.tmp.$$" "$allow"
+fi
+
+if [ -n "$stdout" ]; then
+  if [ -n "$timing" ] && [ $status -eq 0 ]; then
+    "$here/split_json.py" "$tmp_out" "$stdout" "$timing"
+  else
+    mv "$tmp_out" "$stdout"
+    [ -z "$timing" ] || { printf '{}\n' > "$timing.tmp.$$"; mv "$timing.tmp.$$" "$timing"; }
+  fi
+fi
+[ -z "$rusage" ] || [ -e "$rusage" ] || { echo "job.sh: GNU time wrote no record" >&2; exit 1; }
+if [ -n "$seal" ]; then
+  present=()
+  for f in "${sealed[@]}"; do
+    # After an allowed failure the command's own outputs may not exist: seal what does.
+    if [ -e "$f" ] || [ -z "$allow" ]; then present+=("$f"); fi
+  done
+  "$here/sums.sh" seal "$seal" "${present[@]}"
+fi

@@ -1,0 +1,27 @@
+"""results/MANIFEST.sha256: every intermediate this run made (packings, analyses, tables), one sha256sum
+line each with its repository-relative path, sorted by path; the union of the jobs' sidecars, each file
+rehashed against its sidecar first (a file changed since it was made stops the manifest, by name).
+Timings (results/timing/) and drawings (PDF, PNG) are not in it: they differ between identical runs."""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import wf  # noqa: E402
+
+
+def main(sm):
+    wf.check(sm.input)
+    lines = {}
+    for s in sm.input:
+        with open(s, encoding="utf-8") as f:
+            for line in f:
+                digest, _, path = line.rstrip("\n").partition("  ")
+                if path in lines and lines[path] != digest:
+                    wf.fail(f"{path}: two sidecars disagree")
+                lines[path] = digest
+    wf.write_text(sm.output[0], "".join(f"{lines[p]}  {p}\n" for p in sorted(lines)))
+    print(f"manifest: {len(lines)} files from {len(sm.input)} sidecars", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main(wf.snakemake_args())
