@@ -33,7 +33,7 @@ bench: build
 	tests/bench/run.sh $(GRANPACK)
 
 figures: build
-	snakemake figures --config profile=$(PROFILE)
+	snakemake --profile workflow/profiles/local figures --config profile=$(PROFILE)
 
 paper: build
 	$(MAKE) -C paper PROFILE=$(PROFILE)

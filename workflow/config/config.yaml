@@ -28,6 +28,7 @@ cna:
 
 voronoi:
   margin: 2.0                     # d; bounded samples: grains closer than this to the hull get no cell
+  volumes_dataset: volumes        # the per-grain volumes (d^3) in the file of granpack voronoi --out
 
 # The paper's reference lines (fig2 and the transition claims).
 lines:

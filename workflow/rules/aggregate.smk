@@ -59,3 +59,64 @@ rule aggregate_global:
         profile=PROFILE,
     script:
         "../scripts/aggregate_global.py"
+
+
+rule aggregate_volumes:
+    input:
+        volumes=[f"results/analysis/{d['stem']}.volumes.txt" for d in distribution_stems()],
+        voronoi=[analysis(d["stem"], "voronoi") for d in distribution_stems()],
+        sums=[sums("volumes", d["stem"]) for d in distribution_stems()]
+        + [sums("voronoi", d["stem"]) for d in distribution_stems()],
+    output:
+        fig="figures/fig_volumes.tsv",
+        sidecar=sums("figures", "fig_volumes"),
+    log:
+        "results/logs/aggregate_volumes.log",
+    params:
+        selected=distribution_stems(),
+        missing=[m for m in missing_points() if f"exp:{m['point']}" in S["distributions"]],
+        vmin=config["vmin"],
+        profile=PROFILE,
+    script:
+        "../scripts/aggregate_volumes.py"
+
+
+rule aggregate_speed:
+    """Timings (this run's own records) against errors: results/timing/, outside the manifest."""
+    input:
+        gen=[f"results/packings/{s}.json" for x in speed_sets() for s in x["stems"]],
+        voronoi=[analysis(s, "voronoi") for s in speed_analysed_stems()],
+        rusage=[f"results/timing/rusage/{s}.tsv" for x in speed_sets() for s in x["stems"]]
+        + [f"results/timing/rusage/voronoi/{s}.tsv" for s in speed_analysed_stems()],
+        sums=sorted({sums("packings", s) for x in speed_sets() for s in x["stems"]}
+        | {sums("voronoi", s) for s in speed_analysed_stems()}),
+    output:
+        table="results/timing/fig_speed.tsv",
+    log:
+        "results/logs/aggregate_speed.log",
+    params:
+        sets=speed_sets(),
+        operating=operating_points(),
+        vmin=config["vmin"],
+        bootstrap=config["bootstrap"],
+        profile=PROFILE,
+    script:
+        "../scripts/aggregate_speed.py"
+
+
+rule precision:
+    """The sizing check: each figure's standard errors against its profile's target."""
+    input:
+        points="results/tables/points.tsv",
+        **{"global": "results/tables/global.tsv"},
+        sums=[sums("tables", "points"), sums("tables", "global")],
+    output:
+        table="results/tables/precision.tsv",
+        sidecar=sums("tables", "precision"),
+    log:
+        "results/logs/precision.log",
+    params:
+        precision=config["precision"],
+        profile=PROFILE,
+    script:
+        "../scripts/precision.py"

@@ -34,7 +34,8 @@ rule voronoi:
 
 
 rule cna:
-    """Common neighbours at the paper's cutoff: p(q), Delta (granpack cna)."""
+    """Common neighbours at every cutoff of the sweep (1.05..1.4 d, the paper's 1.255 among them), in one
+    pass: p(q), Delta (granpack cna)."""
     input:
         granpack=GRANPACK,
         h5="results/packings/{stem}.h5",
@@ -52,42 +53,13 @@ rule cna:
         **WILDCARDS,
     params:
         job=JOB,
-        cutoff=fmt(config["cna"]["cutoff"]),
+        cutoffs=",".join(fmt(c) for c in cna_cutoffs()),
         margin=lambda w: margin_option(w.stem),
     resources:
         mem_mb=lambda w: memory_mb("cna", grains(w.stem)),
-        runtime=lambda w: runtime_min("cna", grains(w.stem)),
-    shell:
-        "{params.job} --check {input.sums} --stdout {output.json} --timing {output.timing}"
-        " --rusage {output.rusage} --seal {output.sums} --sealed {output.json} --"
-        " {input.granpack} cna {input.h5} --cutoff {params.cutoff} {params.margin} --json 2> {log}"
-
-
-rule cna_sweep:
-    """Common neighbours at every cutoff of the sweep, in one pass (the cutoff figure)."""
-    input:
-        granpack=GRANPACK,
-        h5="results/packings/{stem}.h5",
-        sums="results/sha256/packings/{stem}.sha256",
-    output:
-        json="results/analysis/{stem}.cnasweep.json",
-        sums="results/sha256/cnasweep/{stem}.sha256",
-        timing="results/timing/cnasweep/{stem}.json",
-        rusage="results/timing/rusage/cnasweep/{stem}.tsv",
-    log:
-        "results/logs/cnasweep/{stem}.log",
-    benchmark:
-        "results/timing/benchmarks/cnasweep/{stem}.tsv"
-    wildcard_constraints:
-        **WILDCARDS,
-    params:
-        job=JOB,
-        cutoffs=",".join(fmt(c) for c in config["cna"]["sweep"]),
-        margin=lambda w: margin_option(w.stem),
-    resources:
-        mem_mb=lambda w: memory_mb("cna", grains(w.stem)),
-        runtime=lambda w: runtime_min("cna", 4 * grains(w.stem)),
+        runtime=lambda w: runtime_min("cna", len(cna_cutoffs()) * grains(w.stem)),
     shell:
         "{params.job} --check {input.sums} --stdout {output.json} --timing {output.timing}"
         " --rusage {output.rusage} --seal {output.sums} --sealed {output.json} --"
         " {input.granpack} cna {input.h5} --cutoff {params.cutoffs} {params.margin} --json 2> {log}"
+

@@ -1,4 +1,4 @@
-# What every rule file shares: the merged and validated configuration, the names of things (one path
+# Shared by every stage file: the merged and validated configuration, the names of things (one path
 # scheme for every packing, so a packing is one file whichever figure asks for it), seeds derived from those
 # names, and the lists of targets each figure needs. Functions only: the rules live in the stage files.
 import hashlib
@@ -143,12 +143,6 @@ def cna_stems():
     return [s for p in static_points() if p["series"] != "poisson" for s in p["stems"]]
 
 
-def sweep_stems():
-    """The cutoff-sweep figure: the first sweep_replicates replicates of each point with a p(q)."""
-    k = S["sweep_replicates"]
-    return [s for p in static_points() if p["series"] != "poisson" for s in p["stems"][:k]]
-
-
 def distribution_stems():
     """One packing (the first replicate) per selector 'series:point' of static.distributions."""
     out = []
@@ -165,7 +159,10 @@ def distribution_stems():
             point = fmt(point)
         if (series, point) not in by_key:
             sys.exit(f"granpack workflow: static.distributions names {sel}, which is not a point of this profile")
-        out.append(dict(selector=sel, series=series, point=point, stem=by_key[(series, point)]["stems"][0]))
+        pt = by_key[(series, point)]
+        label = {"poisson": "Poisson", "experiment": EXPERIMENTS.get(point, {}).get("label", point)}.get(
+            series, f"{series.replace('_', ' ')} {point}")
+        out.append(dict(selector=sel, series=series, point=point, stem=pt["stems"][0], label=label))
     return out
 
 
@@ -244,8 +241,9 @@ def granpack_sources():
     return sorted(str(p) for p in files) + ["CMakeLists.txt"]
 
 
-WILDCARDS = dict(n=r"\d+", rep=r"\d+", g=r"[0-9.e+-]+", phi=r"[0-9.e+-]+", c=r"[0-9.e+-]+",
-                 name=r"[a-z0-9_]+", stem=r"(ls|lsa|jt|poisson|exp)/[A-Za-z0-9_./+-]+")
+WILDCARDS = dict(n=r"[0-9]+", rep=r"[0-9]+", cells=r"[0-9]+", g=r"[0-9.e+-]+", phi=r"[0-9.e+-]+", c=r"[0-9.e+-]+",
+                 eps=r"[0-9.e+-]+", p=r"[0-9.e+-]+",
+                 name=r"[a-z0-9_]+", stem=r"(ls|lsa|jt|poisson|exp|fcc)/[A-Za-z0-9_./+-]+")
 
 
 def import_options(e):
@@ -304,6 +302,8 @@ def margin_option(stem):
 def grains(stem):
     """N of a packing from its name (experiments: a generous default for resources)."""
     part = stem.split("/")[1]
+    if stem.startswith("fcc/"):
+        return 4 * int(part[1:]) ** 3
     return int(part[1:]) if part.startswith("n") and part[1:].isdigit() else 200000
 
 
@@ -312,6 +312,58 @@ def plot_vars(fig):
     v = [f"rlp={config['lines']['rlp']}", f"rcp={config['lines']['rcp']}"]
     if fig in ("fig6_sigmaN", "fig7_global"):
         v.append("sizes='" + " ".join(str(n) for n in GL["sizes"]) + "'")
+    if fig == "fig_volumes":
+        v.append("panels='" + " ".join(d["selector"] for d in distribution_stems()) + "'")
     if fig == "fig_cutoffs":
         v.append("cutoffs='" + " ".join(fmt(c) for c in config["cna"]["sweep"]) + "'")
     return "; ".join(v)
+
+
+# --- the stability jobs ------------------------------------------------------------------------------------
+VOLUMES_DATASET = config["voronoi"]["volumes_dataset"]
+
+
+def fcc_stems():
+    return [f"fcc/c{ST['fcc']['cells']}/eps{fmt(e)}" for e in ST["fcc"]["jitters"]]
+
+
+def stability_ls_stems():
+    s = ST["ls_pressure"]
+    return [f"ls/n{s['n']}/g{fmt(s['rate'])}/p{fmt(p)}" for p in s["pressures"]]
+
+
+def stability_jt_stems():
+    s = ST["jt_contraction"]
+    return [f"jt/n{s['n']}/c{fmt(c)}" for c in s["contractions"]]
+
+
+def stability_sums():
+    return ([sums("volumes", s) for s in fcc_stems()]
+            + [sums("stability", f"{s}.voropp") for s in fcc_stems()]
+            + [sums("stability", s) for s in stability_ls_stems() + stability_jt_stems()]
+            + [sums("tables", "points"), sums("tables", "packings")])
+
+
+def paper_sizes():
+    """The sizes of this profile, as the paper quotes them (numbers.tex)."""
+    return {"static_n": S["n"], "jammed_rates": len(S["ls_jammed"]["rates"]),
+            "jammed_replicates": S["ls_jammed"]["replicates"],
+            "rate_fastest": fmt(max(S["ls_jammed"]["rates"])), "rate_slowest": fmt(min(S["ls_jammed"]["rates"])),
+            "arrested_rate": fmt(S["ls_arrested"]["rate"]), "arrested_points": len(S["ls_arrested"]["fractions"]),
+            "arrested_replicates": S["ls_arrested"]["replicates"], "jt_n": S["jt"]["n"],
+            "jt_packings": len(S["jt"]["contractions"]) * S["jt"]["replicates"], "poisson_n": S["poisson"]["n"],
+            "poisson_samples": S["poisson"]["replicates"], "global_runs": GL["runs"],
+            "global_n_min": min(GL["sizes"]), "global_n_max": max(GL["sizes"]), "global_rates": len(GL["rates"]),
+            "cutoff": fmt(config["cna"]["cutoff"]), "cutoff_min": fmt(min(config["cna"]["sweep"])),
+            "cutoff_max": fmt(max(config["cna"]["sweep"])), "vmin": fmt(config["vmin"]),
+            "packings_total": len(set(all_static_stems()) | set(all_global_stems()) | set(speed_analysed_stems()))}
+
+
+def figure_table(fig):
+    """The table a figure is drawn from: its own, checksummed, except the speed chart's (timings)."""
+    return "results/timing/fig_speed.tsv" if fig == "fig_speed" else f"figures/{fig}.tsv"
+
+
+def cna_cutoffs():
+    """Every cutoff one granpack cna pass computes: the sweep, with the paper's cutoff in it."""
+    return sorted(set(config["cna"]["sweep"]) | {config["cna"]["cutoff"]})

@@ -3,14 +3,19 @@
 # union of every sidecar this profile made, rehashed (results/MANIFEST.sha256; make verify).
 
 FIGURES = ["fig1_pq", "fig2_delta", "fig3_sigma", "fig4_k", "fig5_chi", "fig6_sigmaN", "fig7_global",
-           "fig_entropy", "fig_cutoffs"]
+           "fig_entropy", "fig_cutoffs", "fig_volumes", "fig_stability", "fig_speed"]
+CHECKSUMMED_FIGURES = [f for f in FIGURES if f != "fig_speed"]  # the speed chart's table is timings
 FIGURE_FILES = [f"figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
 SIDECARS = sorted(
-    {sums("packings", s) for s in all_static_stems() + all_global_stems() + speed_analysed_stems()}
-    | {sums("voronoi", s) for s in voronoi_stems()}
+    {sums("packings", s) for s in all_static_stems() + all_global_stems() + speed_analysed_stems() + fcc_stems()}
+    | {sums("voronoi", s) for s in voronoi_stems() + fcc_stems()}
     | {sums("cna", s) for s in cna_stems()}
-    | {sums("tables", t) for t in ("packings", "points", "global")}
-    | {sums("figures", f) for f in FIGURES}
+    | {sums("volumes", s) for s in fcc_stems() + [d["stem"] for d in distribution_stems()]}
+    | set(stability_sums())
+    | {sums("stability", s) for s in fcc_stems()}
+    | {sums("tables", t) for t in ("packings", "points", "global", "stability", "precision")}
+    | {sums("figures", f) for f in CHECKSUMMED_FIGURES}
+    | {sums("paper", "numbers")}
 )
 
 
@@ -18,8 +23,8 @@ rule plot:
     input:
         script="figures/{fig}.gp",
         style="figures/style.gp",
-        table="figures/{fig}.tsv",
-        sums="results/sha256/figures/{fig}.sha256",
+        table=lambda w: figure_table(w.fig),
+        sums=lambda w: [] if w.fig == "fig_speed" else [sums("figures", w.fig)],
     output:
         pdf="figures/{fig}.pdf",
         png="figures/{fig}.png",
@@ -29,9 +34,10 @@ rule plot:
         fig="fig[A-Za-z0-9_]+",
     params:
         job=JOB,
+        check=lambda w, input: " ".join(f"--check {s}" for s in input.sums),
         vars=lambda w: plot_vars(w.fig),
     shell:
-        "({params.job} --check {input.sums} -- gnuplot -e \"table='{input.table}'; out='{output.pdf}';"
+        "({params.job} {params.check} -- gnuplot -e \"table='{input.table}'; out='{output.pdf}';"
         " term='pdf'; {params.vars}\" {input.script}"
         " && gnuplot -e \"table='{input.table}'; out='{output.png}'; term='png'; {params.vars}\""
         " {input.script}) 2> {log}"

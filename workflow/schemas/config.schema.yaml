@@ -45,9 +45,10 @@ properties:
   voronoi:
     type: object
     additionalProperties: false
-    required: [margin]
+    required: [margin, volumes_dataset]
     properties:
       margin: {type: number, minimum: 0}
+      volumes_dataset: {type: string}
   lines:
     type: object
     additionalProperties: false
@@ -115,7 +116,7 @@ properties:
   static:
     type: object
     additionalProperties: false
-    required: [n, ls_jammed, ls_arrested, jt, poisson, sweep_replicates, distributions]
+    required: [n, ls_jammed, ls_arrested, jt, poisson, distributions]
     properties:
       n: {$ref: "#/$defs/size"}
       ls_jammed:
@@ -148,7 +149,6 @@ properties:
         properties:
           n: {$ref: "#/$defs/size"}
           replicates: {type: integer, minimum: 2}
-      sweep_replicates: {$ref: "#/$defs/count"}
       distributions:
         type: array
         items: {type: string, pattern: "^(poisson|ls_jammed:[0-9.e+-]+|ls_arrested:[0-9.e+-]+|jt:[0-9.e+-]+|exp:[a-z0-9_]+)$"}

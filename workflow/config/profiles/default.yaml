@@ -17,7 +17,6 @@ static:
   ls_arrested: {rate: 0.001, fractions: [0.1, 0.2, 0.3, 0.4, 0.45, 0.5, 0.53, 0.55], replicates: 3}
   jt:          {n: 2000, contractions: [0.01, 0.001, 0.0001, 0.00001], replicates: 3}
   poisson:     {n: 100000, replicates: 3}
-  sweep_replicates: 1
   distributions: [poisson, ls_arrested:0.3, ls_jammed:500.0, ls_jammed:0.0032, jt:0.00001, exp:finney1970]
 
 global:

@@ -20,7 +20,6 @@ static:
   ls_arrested: {rate: 0.001, fractions: [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.53, 0.55], replicates: 3}
   jt:          {n: 10000, contractions: [0.01, 0.001, 0.0001, 0.00003, 0.00001], replicates: 5}
   poisson:     {n: 100000, replicates: 10}
-  sweep_replicates: 3
   distributions: [poisson, ls_arrested:0.3, ls_jammed:500.0, ls_jammed:0.0032, jt:0.00001, exp:finney1970]
 
 global:

@@ -17,7 +17,6 @@ static:
   ls_arrested: {rate: 0.01, fractions: [0.1, 0.3, 0.45, 0.55], replicates: 2}
   jt:          {n: 250, contractions: [0.01, 0.001], replicates: 2}
   poisson:     {n: 5000, replicates: 2}
-  sweep_replicates: 1
   distributions: [poisson, ls_arrested:0.3, ls_jammed:500, ls_jammed:0.01, jt:0.001, exp:finney1970]
 
 global:

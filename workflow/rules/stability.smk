@@ -1,0 +1,173 @@
+# Where each method fails, as workflow jobs (the stability table and figure): Voronoi cells of a jittered
+# FCC lattice by granpack and by Debian's voro++, LS stopped at increasing pressure up to and past 1e12,
+# JT at contraction rates up to far too fast. A failing command is a result here (job.sh --allow-failure):
+# its exit status and message go into the table.
+
+
+rule fcc_lattice:
+    output:
+        txt="results/stability/fcc/c{cells}/eps{eps}.txt",
+        side="results/stability/fcc/c{cells}/eps{eps}.side",
+        sums="results/sha256/stability/fcc/c{cells}/eps{eps}.sha256",
+    log:
+        "results/logs/stability/fcc/c{cells}/eps{eps}.log",
+    wildcard_constraints:
+        **WILDCARDS,
+    params:
+        cells=lambda w: int(w.cells),
+        eps=lambda w: float(w.eps),
+        seed=ST["fcc"]["seed"],
+    script:
+        "../scripts/lattice.py"
+
+
+rule fcc_import:
+    input:
+        granpack=GRANPACK,
+        txt="results/stability/fcc/c{cells}/eps{eps}.txt",
+        side="results/stability/fcc/c{cells}/eps{eps}.side",
+        sums="results/sha256/stability/fcc/c{cells}/eps{eps}.sha256",
+    output:
+        h5="results/packings/fcc/c{cells}/eps{eps}.h5",
+        json="results/packings/fcc/c{cells}/eps{eps}.json",
+        sums="results/sha256/packings/fcc/c{cells}/eps{eps}.sha256",
+    log:
+        "results/logs/packings/fcc/c{cells}/eps{eps}.log",
+    wildcard_constraints:
+        **WILDCARDS,
+    params:
+        job=JOB,
+    shell:
+        "{params.job} --check {input.sums} --stdout {output.json} --seal {output.sums} --sealed {output.h5}"
+        " --sealed {output.json} -- {input.granpack} import {input.txt} --periodic \"$(cat {input.side})\""
+        " --out {output.h5} --json 2> {log}"
+
+
+rule fcc_voropp:
+    """Debian's voro++ command line on the same points: periodic, output in input order (-o)."""
+    input:
+        txt="results/stability/fcc/c{cells}/eps{eps}.txt",
+        side="results/stability/fcc/c{cells}/eps{eps}.side",
+        sums="results/sha256/stability/fcc/c{cells}/eps{eps}.sha256",
+    output:
+        vol="results/stability/fcc/c{cells}/eps{eps}.voropp.txt",
+        sums="results/sha256/stability/fcc/c{cells}/eps{eps}.voropp.sha256",
+    log:
+        "results/logs/stability/fcc/c{cells}/eps{eps}.voropp.log",
+    wildcard_constraints:
+        **WILDCARDS,
+    params:
+        job=JOB,
+        voropp="workflow/scripts/voropp.sh",
+    shell:
+        "{params.job} --check {input.sums} --seal {output.sums} --sealed {output.vol} --"
+        " {params.voropp} {input.txt} \"$(cat {input.side})\" {output.vol} 2> {log}"
+
+
+rule volumes_text:
+    """Per-cell Voronoi volumes as text (h5dump), for the stability count and the distribution figure."""
+    input:
+        volumes="results/analysis/{stem}.volumes.h5",
+        sums="results/sha256/voronoi/{stem}.sha256",
+    output:
+        txt="results/analysis/{stem}.volumes.txt",
+        sums="results/sha256/volumes/{stem}.sha256",
+    log:
+        "results/logs/volumes/{stem}.log",
+    wildcard_constraints:
+        **WILDCARDS,
+    params:
+        job=JOB,
+        dataset=VOLUMES_DATASET,
+    shell:
+        "{params.job} --check {input.sums} --seal {output.sums} --sealed {output.txt} --"
+        " h5dump -d {params.dataset} -y -w 0 -m %.17g -o {output.txt} {input.volumes} > {log} 2>&1"
+
+
+rule stability_ls:
+    """LS at a given --max-pressure: density, closest pair, pressure reached, or how it failed."""
+    input:
+        granpack=GRANPACK,
+    output:
+        json="results/stability/ls/n{n}/g{g}/p{p}.json",
+        status="results/stability/ls/n{n}/g{g}/p{p}.status.json",
+        info="results/stability/ls/n{n}/g{g}/p{p}.info.json",
+        info_status="results/stability/ls/n{n}/g{g}/p{p}.info_status.json",
+        sums="results/sha256/stability/ls/n{n}/g{g}/p{p}.sha256",
+        rusage="results/timing/rusage/stability/ls/n{n}/g{g}/p{p}.tsv",
+    log:
+        "results/logs/stability/ls/n{n}/g{g}/p{p}.log",
+    benchmark:
+        "results/timing/benchmarks/stability/ls/n{n}/g{g}/p{p}.tsv"
+    wildcard_constraints:
+        **WILDCARDS,
+    params:
+        job=JOB,
+        seed=lambda w: seed(f"stability/ls/n{w.n}/g{w.g}/p{w.p}"),
+        h5=lambda w: f"results/stability/ls/n{w.n}/g{w.g}/p{w.p}.h5",
+    resources:
+        runtime=lambda w: runtime_min("ls", int(w.n), float(w.g)),
+    shell:
+        "(rm -f {params.h5}"
+        " && {params.job} --allow-failure {output.status} --stdout {output.json} --rusage {output.rusage} --"
+        " {input.granpack} generate ls --n {wildcards.n} --seed {params.seed} --growth-rate {wildcards.g}"
+        " --max-pressure {wildcards.p} --out {params.h5} --json"
+        " && {params.job} --allow-failure {output.info_status} --stdout {output.info}"
+        " --seal {output.sums} --sealed {params.h5} --sealed {output.json} --sealed {output.status}"
+        " --sealed {output.info} --sealed {output.info_status} --"
+        " {input.granpack} info {params.h5} --json) 2> {log}"
+
+
+rule stability_jt:
+    """JT at a given contraction rate: final density and whether it contracted, or how it failed."""
+    input:
+        granpack=GRANPACK,
+    output:
+        json="results/stability/jt/n{n}/c{c}.json",
+        status="results/stability/jt/n{n}/c{c}.status.json",
+        sums="results/sha256/stability/jt/n{n}/c{c}.sha256",
+        rusage="results/timing/rusage/stability/jt/n{n}/c{c}.tsv",
+    log:
+        "results/logs/stability/jt/n{n}/c{c}.log",
+    benchmark:
+        "results/timing/benchmarks/stability/jt/n{n}/c{c}.tsv"
+    wildcard_constraints:
+        **WILDCARDS,
+    params:
+        job=JOB,
+        seed=lambda w: seed(f"stability/jt/n{w.n}/c{w.c}"),
+        h5=lambda w: f"results/stability/jt/n{w.n}/c{w.c}.h5",
+    resources:
+        runtime=lambda w: runtime_min("jt", int(w.n), float(w.c)),
+    shell:
+        "(rm -f {params.h5}"
+        " && {params.job} --allow-failure {output.status} --stdout {output.json} --rusage {output.rusage}"
+        " --seal {output.sums} --sealed {params.h5} --sealed {output.json} --sealed {output.status} --"
+        " {input.granpack} generate jt --n {wildcards.n} --seed {params.seed} --contraction {wildcards.c}"
+        " --out {params.h5} --json) 2> {log}"
+
+
+rule aggregate_stability:
+    input:
+        fcc_volumes=[f"results/analysis/{s}.volumes.txt" for s in fcc_stems()],
+        fcc_voropp=[f"results/stability/{s}.voropp.txt" for s in fcc_stems()],
+        ls=[f"results/stability/{s}.json" for s in stability_ls_stems()],
+        jt=[f"results/stability/{s}.json" for s in stability_jt_stems()],
+        points="results/tables/points.tsv",
+        packings="results/tables/packings.tsv",
+        sums=stability_sums(),
+    output:
+        table="results/tables/stability.tsv",
+        fig="figures/fig_stability.tsv",
+        sidecars=[sums("tables", "stability"), sums("figures", "fig_stability")],
+    log:
+        "results/logs/aggregate_stability.log",
+    params:
+        fcc=ST["fcc"],
+        fcc_stems=fcc_stems(),
+        ls=[dict(stem=s, pressure=p) for s, p in zip(stability_ls_stems(), ST["ls_pressure"]["pressures"])],
+        jt=[dict(stem=s, contraction=c) for s, c in zip(stability_jt_stems(), ST["jt_contraction"]["contractions"])],
+        ls_rate=ST["ls_pressure"]["rate"],
+        profile=PROFILE,
+    script:
+        "../scripts/aggregate_stability.py"
