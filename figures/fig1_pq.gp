@@ -9,7 +9,7 @@ do for [q = 2:5] {
   e = sprintf("p%d_se", q)
   set ylabel sprintf("p(%d)", q)
   if (q == 2) { set key top right } else { unset key }
-  eval mark_transitions()
+  eval mark_transitions
   plot table using (pick("ls_arrested", "rho")):(column(p)):(column(e)) with yerrorbars ls 1 title "LS arrested", \
        table using (pick("ls_jammed", "rho")):(column(p)):(column(e)) with yerrorbars ls 2 title "LS jammed", \
        table using (pick("jt", "rho")):(column(p)):(column(e)) with yerrorbars ls 3 title "JT", \

@@ -3,7 +3,7 @@
 load "figures/style.gp"
 set ylabel "{/Symbol D} = p(3)p(5) / p(2)p(4)"
 set key top left
-eval mark_transitions()
+eval mark_transitions
 plot table using (pick("ls_arrested", "rho")):"delta":"delta_se" with yerrorbars ls 1 title "LS arrested", \
      table using (pick("ls_jammed", "rho")):"delta":"delta_se" with yerrorbars ls 2 title "LS jammed", \
      table using (pick("jt", "rho")):"delta":"delta_se" with yerrorbars ls 3 title "JT", \

@@ -3,7 +3,7 @@
 load "figures/style.gp"
 set ylabel "{/Symbol s}_v  (d^3)"
 set logscale y
-eval mark_transitions()
+eval mark_transitions
 plot table using (pick("ls_arrested", "rho")):"sigma_v":"sigma_v_se" with yerrorbars ls 1 title "LS arrested", \
      table using (pick("ls_jammed", "rho")):"sigma_v":"sigma_v_se" with yerrorbars ls 2 title "LS jammed", \
      table using (pick("jt", "rho")):"sigma_v":"sigma_v_se" with yerrorbars ls 3 title "JT", \

@@ -24,7 +24,7 @@ unset xlabel
 unset ylabel
 unset key
 set object 1 rectangle from graph 0, graph 0 to graph 1, graph 1 behind fc rgb "white" fs solid noborder
-eval mark_transitions()
+eval mark_transitions
 plot table using (pick("ls_jammed", "rho")):"k_moment":"k_moment_se" with yerrorbars ls 2, \
      table using (pick("jt", "rho")):"k_moment":"k_moment_se" with yerrorbars ls 3, \
      table using (pick("experiment", "rho")):"k_moment":"k_moment_se" with yerrorbars ls 4

@@ -3,7 +3,7 @@
 load "figures/style.gp"
 set ylabel "{/Symbol c}  (d^3)"
 set logscale y
-eval mark_transitions()
+eval mark_transitions
 plot table using (pick("ls_arrested", "rho")):"chi_moment":"chi_moment_se" with yerrorbars ls 1 title "LS arrested", \
      table using (pick("ls_jammed", "rho")):"chi_moment":"chi_moment_se" with yerrorbars ls 2 title "LS jammed", \
      table using (pick("jt", "rho")):"chi_moment":"chi_moment_se" with yerrorbars ls 3 title "JT", \

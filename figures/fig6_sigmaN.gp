@@ -5,7 +5,7 @@ load "figures/style.gp"
 set ylabel "{/Symbol s}_v(N) / N^{1/2}  (d^3)"
 set logscale y
 set key top right
-eval mark_transitions()
+eval mark_transitions
 n_sizes = words(sizes)
 plot for [i = 1:n_sizes] table using (pickwhere("global", "n", real(word(sizes, i)), "rho")):"sigma":"sigma_se" \
        with yerrorbars lc rgb family[i] pt family_pt[i] ps 0.7 title sprintf("N = %s", word(sizes, i)), \

@@ -7,7 +7,7 @@ set multiplot layout 1, 2
 n_sizes = words(sizes)
 set ylabel "k_{glob} / N,  k_{local}"
 set key top left
-eval mark_transitions()
+eval mark_transitions
 plot for [i = 1:n_sizes] table using (pickwhere("global", "n", real(word(sizes, i)), "rho")):"k":"k_se" \
        with yerrorbars lc rgb family[i] pt family_pt[i] ps 0.7 title sprintf("N = %s", word(sizes, i)), \
      table using (pick("local", "rho")):"k":"k_se" with yerrorbars lc rgb "#000000" pt 3 ps 0.8 title "local"

@@ -4,7 +4,7 @@
 load "figures/style.gp"
 set ylabel "S / grain  ({/Symbol L} = d)"
 set key bottom left
-eval mark_transitions()
+eval mark_transitions
 plot table using (pick("ls_arrested", "rho")):"entropy":"entropy_se" with yerrorbars ls 1 title "LS arrested", \
      table using (pick("ls_jammed", "rho")):"entropy":"entropy_se" with yerrorbars ls 2 title "LS jammed", \
      table using (pick("jt", "rho")):"entropy":"entropy_se" with yerrorbars ls 3 title "JT", \

@@ -42,4 +42,4 @@ pickwhere(s, key, v, name) = (is(s) && abs(column(key) - v) <= 1e-9 * abs(v)) ? 
 # The RLP and RCP lines (set by the workflow from the config: lines.rlp, lines.rcp).
 if (!exists("rlp")) rlp = 0.555
 if (!exists("rcp")) rcp = 0.645
-mark_transitions() = sprintf("set arrow 101 from %g, graph 0 to %g, graph 1 nohead ls 9 front; set arrow 102 from %g, graph 0 to %g, graph 1 nohead ls 9 front", rlp, rlp, rcp, rcp)
+mark_transitions = sprintf("set arrow 101 from %g, graph 0 to %g, graph 1 nohead ls 9 front; set arrow 102 from %g, graph 0 to %g, graph 1 nohead ls 9 front", rlp, rlp, rcp, rcp)

@@ -61,7 +61,10 @@ stability:
   fcc:                            # FCC lattice, 4 * cells^3 grains, jittered uniformly by +-eps (d) per coordinate
     cells: 10
     jitters: [0.0, 1.0e-15, 1.0e-14, 1.0e-13, 1.0e-12, 1.0e-11, 1.0e-10, 1.0e-9, 1.0e-8, 1.0e-7, 1.0e-6]
-    tolerance: 1.0e-9             # relative: a cell is wrong when |V - d^3/sqrt 2| exceeds this times d^3/sqrt 2
+    # A cell is wrong when |V - d^3/sqrt 2| / (d^3/sqrt 2) exceeds base + per_jitter * eps: a jitter eps moves
+    # each of the 12 faces (area 0.35 d^2) by at most ~eps, changing an honest cell by < 12 * 0.35 / 0.707 ~ 6 eps;
+    # 100 eps leaves room for that, and base = 1e-9 is the accuracy the engine promises on exact lattices.
+    tolerance: {base: 1.0e-9, per_jitter: 100}
     seed: 7
   ls_pressure:                    # LS stopped at increasing reduced pressure: density, gaps, overlaps
     n: 200

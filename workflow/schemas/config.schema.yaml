@@ -84,7 +84,13 @@ properties:
         properties:
           cells: {type: integer, minimum: 3}
           jitters: {type: array, items: {type: number, minimum: 0, maximum: 0.01}, minItems: 1, uniqueItems: true}
-          tolerance: {type: number, exclusiveMinimum: 0}
+          tolerance:
+            type: object
+            additionalProperties: false
+            required: [base, per_jitter]
+            properties:
+              base: {type: number, exclusiveMinimum: 0}
+              per_jitter: {type: number, minimum: 0}
           seed: {type: integer, minimum: 0}
       ls_pressure:
         type: object

@@ -43,11 +43,12 @@ def wrong(volumes, expected_count, tol):
 def main(sm):
     wf.check(sm.input.sums)
     fcc = sm.params.fcc
-    count, tol = 4 * fcc["cells"] ** 3, fcc["tolerance"]
+    count = 4 * fcc["cells"] ** 3
     table, fig = [], []
     for stem, eps, gp_path, vp_path in zip(sm.params.fcc_stems, fcc["jitters"], sm.input.fcc_volumes, sm.input.fcc_voropp):
         gv = h5dump_values(gp_path)
         vv = voropp_volumes(vp_path)
+        tol = fcc["tolerance"]["base"] + fcc["tolerance"]["per_jitter"] * eps
         for method, vols in (("granpack voronoi", gv), ("voro++ 0.4.6 (Debian)", list(vv.values()))):
             bad, worst = wrong(vols, count, tol)
             fig.append(dict(panel="voronoi", method=method, x=eps, y=bad, y2=worst, status="ok"))

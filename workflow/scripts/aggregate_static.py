@@ -122,7 +122,7 @@ def point_row(point, rows, boot, label_of):
 def columns(keys, extra=()):
     cols = [("series", "-", "ls_jammed, ls_arrested, jt, poisson or experiment"),
             ("point", "-", "growth rate G, target fraction phi, contraction C, or sample name"),
-            ("label", "-", "legend text"), ("replicates", "1", "packings averaged"),
+            ("label", "-", "legend text"), ("n", "1", "grains per packing"), ("replicates", "1", "packings averaged"),
             ("status", "-", "ok, or why the point has no numbers")]
     cols += list(extra)
     for key in keys:

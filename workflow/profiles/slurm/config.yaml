@@ -1,0 +1,25 @@
+# Snakemake 7 profile for a SLURM cluster (the paper profile is meant for one):
+#   snakemake --profile workflow/profiles/slurm figures --config profile=paper
+# Each job is one sbatch with the threads, memory (mem_mb) and time limit (runtime, minutes) its rule
+# declares from the cost model (workflow/config/config.yaml: cost, fitted to the benchmarks); aggregation
+# and plotting run on the submitting node (localrules). Add --use-singularity where the Debian packages are
+# not installed (workflow/envs/granpack.def).
+cluster: >-
+  mkdir -p results/logs/slurm &&
+  sbatch --parsable --job-name=granpack.{rule} --cpus-per-task={threads}
+  --mem={resources.mem_mb} --time={resources.runtime}
+  --output=results/logs/slurm/{rule}.%j.out
+cluster-status: workflow/profiles/slurm/status.py
+cluster-cancel: scancel
+jobs: 400
+local-cores: 2
+latency-wait: 120
+max-jobs-per-second: 10
+max-status-checks-per-second: 2
+restart-times: 1
+rerun-incomplete: true
+keep-going: true
+default-resources: [mem_mb=1000, runtime=10]
+# The per-packing analyses take seconds: run up to 100 of them in one allocation.
+groups: [voronoi=analyze, cna=analyze, volumes_text=analyze]
+group-components: [analyze=100]
