@@ -37,6 +37,10 @@ done
 for s in "${checks[@]}"; do
   "$here/sums.sh" check "$s"
 done
+# Temporaries a killed earlier attempt left beside the outputs (<file>.tmp.<pid>): never trusted, removed.
+for f in "$stdout" "$timing" "$rusage" "$seal" "${sealed[@]}"; do
+  [ -z "$f" ] || rm -f -- "$f".tmp.*
+done
 
 tmp_out=${stdout:+$stdout.tmp.$$}
 tmp_err=$(mktemp)
