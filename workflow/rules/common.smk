@@ -367,3 +367,28 @@ def figure_table(fig):
 def cna_cutoffs():
     """Every cutoff one granpack cna pass computes: the sweep, with the paper's cutoff in it."""
     return sorted(set(config["cna"]["sweep"]) | {config["cna"]["cutoff"]})
+
+
+def expected_rows():
+    """Rows each table must have, from the configuration alone (check_outputs)."""
+    pts = static_points()
+    n_static = len(pts) + len(MISSING)
+    n_cna = len([p for p in pts if p["series"] != "poisson"])
+    local = len(S["ls_jammed"]["rates"])
+    n_global = len(GL["sizes"]) * len(GL["rates"])
+    stab = 2 * len(ST["fcc"]["jitters"]) + len(ST["ls_pressure"]["pressures"]) + len(ST["jt_contraction"]["contractions"])
+    return {
+        "results/tables/packings.tsv": len(all_static_stems()),
+        "results/tables/points.tsv": n_static,
+        "figures/fig1_pq.tsv": n_static - 1, "figures/fig2_delta.tsv": n_static - 1,
+        "figures/fig3_sigma.tsv": n_static - 1, "figures/fig4_k.tsv": n_static,
+        "figures/fig5_chi.tsv": n_static - 1, "figures/fig_entropy.tsv": n_static - 1,
+        "figures/fig_cutoffs.tsv": n_cna * len(config["cna"]["sweep"]) + len(MISSING),
+        "results/tables/global.tsv": n_global,
+        "figures/fig6_sigmaN.tsv": n_global + local, "figures/fig7_global.tsv": n_global + local,
+        "figures/fig_stability.tsv": stab,
+        "results/tables/stability.tsv": stab + len(PRESENT),
+        "results/tables/precision.tsv": len(config["precision"]),
+        "figures/fig_volumes.tsv": 48 * len(distribution_stems())
+        + len([m for m in MISSING if f"exp:{m}" in S["distributions"]]),
+    }

@@ -5,6 +5,7 @@
 FIGURES = ["fig1_pq", "fig2_delta", "fig3_sigma", "fig4_k", "fig5_chi", "fig6_sigmaN", "fig7_global",
            "fig_entropy", "fig_cutoffs", "fig_volumes", "fig_stability", "fig_speed"]
 CHECKSUMMED_FIGURES = [f for f in FIGURES if f != "fig_speed"]  # the speed chart's table is timings
+TABLES = ["packings", "points", "global", "stability", "precision"]
 FIGURE_FILES = [f"figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
 SIDECARS = sorted(
     {sums("packings", s) for s in all_static_stems() + all_global_stems() + speed_analysed_stems() + fcc_stems()}
@@ -13,7 +14,7 @@ SIDECARS = sorted(
     | {sums("volumes", s) for s in fcc_stems() + [d["stem"] for d in distribution_stems()]}
     | set(stability_sums())
     | {sums("stability", s) for s in fcc_stems()}
-    | {sums("tables", t) for t in ("packings", "points", "global", "stability", "precision")}
+    | {sums("tables", t) for t in TABLES}
     | {sums("figures", f) for f in CHECKSUMMED_FIGURES}
     | {sums("paper", "numbers")}
 )
@@ -52,3 +53,21 @@ rule manifest:
         "results/logs/manifest.log",
     script:
         "../scripts/manifest.py"
+
+
+rule check_outputs:
+    """Every figure file is a real PDF/PNG and every table has the rows the configuration implies."""
+    input:
+        figures=FIGURE_FILES,
+        tables=list(expected_rows()),
+        sums=[sums("tables", t) for t in TABLES] + [sums("figures", f) for f in CHECKSUMMED_FIGURES],
+    output:
+        table="results/tables/check.tsv",
+        sidecar=sums("tables", "check"),
+    log:
+        "results/logs/check_outputs.log",
+    params:
+        expected=expected_rows(),
+        profile=PROFILE,
+    script:
+        "../scripts/check_outputs.py"
