@@ -1,0 +1,177 @@
+"""Unit tests of the workflow's aggregation scripts (standard library unittest, run by Debian's
+/usr/bin/python3 through tests/cli/workflow_scripts.sh). Each asserts a number against an exact or
+statistical reference with its tolerance justified."""
+import json
+import math
+import os
+import random
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "workflow", "scripts"))
+import aggregate_global  # noqa: E402
+import aggregate_static  # noqa: E402
+import aggregate_volumes  # noqa: E402
+import compare_manifest  # noqa: E402
+import lattice  # noqa: E402
+import paper_numbers  # noqa: E402
+import split_json  # noqa: E402
+import wf  # noqa: E402
+
+
+class Bootstrap(unittest.TestCase):
+    def test_se_of_mean(self):
+        # The bootstrap SE of a mean converges to s sqrt((n-1)/n)/sqrt(n); with B = 4000 resamples its Monte
+        # Carlo error is ~1/sqrt(2B) = 1.1% relative, so 4% is a 3.5-sigma bound.
+        rng = random.Random(5)
+        xs = [rng.gauss(3.0, 2.0) for _ in range(50)]
+        n, s = len(xs), wf.std(xs)
+        se = wf.bootstrap(xs, wf.mean, 4000, wf.rng_for(1, "t"))
+        self.assertAlmostEqual(se / (s * math.sqrt((n - 1) / n) / math.sqrt(n)), 1.0, delta=0.04)
+
+    def test_deterministic_and_single_sample(self):
+        xs = [1.0, 2.0, 4.0]
+        a = wf.bootstrap(xs, wf.mean, 100, wf.rng_for(7, "x"))
+        b = wf.bootstrap(xs, wf.mean, 100, wf.rng_for(7, "x"))
+        self.assertEqual(a, b)  # same seed and label: the same resamples, bit for bit
+        self.assertTrue(math.isnan(wf.bootstrap([1.0], wf.mean, 100, wf.rng_for(7, "x"))))
+
+
+class WithinSampleErrors(unittest.TestCase):
+    def test_kgamma_formulas_against_simulation(self):
+        # se(k)/k = sqrt((2 + 2/k)/n), se(sigma)/sigma = sqrt((2 + 6/k)/n)/2 and se(chi)/chi = sqrt((2 + 3/k)/n)
+        # for n independent k-gamma cells (delta method). 300 simulated samples estimate each spread to
+        # ~1/sqrt(2 * 300) = 4%; 15% allows for that and the delta method's O(1/n) terms.
+        k, n, vmin, chi = 12.0, 2000, 0.693786, 0.01
+        rng = random.Random(11)
+        ks, sigmas, chis = [], [], []
+        for _ in range(300):
+            v = [vmin + rng.gammavariate(k, chi) for _ in range(n)]
+            m, s = wf.mean(v), wf.std(v)
+            ks.append((m - vmin) ** 2 / s ** 2)
+            sigmas.append(s)
+            chis.append(s * s / (m - vmin))
+        row = dict(cells=n, k_moment=k, k_mle=k, sigma_v=math.sqrt(k) * chi, chi_moment=chi, chi_mle=chi,
+                   mean_volume=vmin + k * chi, rho=math.pi / 6 / (vmin + k * chi), pairs=0)
+        se = aggregate_static.within_sample_se(row)
+        self.assertAlmostEqual(wf.std(ks) / wf.mean(ks) / (se["k_moment"] / k), 1.0, delta=0.15)
+        self.assertAlmostEqual(wf.std(sigmas) / wf.mean(sigmas) / (se["sigma_v"] / row["sigma_v"]), 1.0, delta=0.15)
+        self.assertAlmostEqual(wf.std(chis) / wf.mean(chis) / (se["chi_moment"] / chi), 1.0, delta=0.15)
+
+    def test_delta_error_against_multinomial_simulation(self):
+        # se(ln Delta)^2 = sum_q 1/(n p_q) for multinomial pair counts; 400 simulated samples: ~3.5% scatter.
+        p = {2: 0.1, 3: 0.3, 4: 0.45, 5: 0.15}
+        n = 3000
+        rng = random.Random(3)
+        logs = []
+        for _ in range(400):
+            c = {q: 0 for q in p}
+            for _ in range(n):
+                u, acc = rng.random(), 0.0
+                for q, pq in p.items():
+                    acc += pq
+                    if u < acc:
+                        c[q] += 1
+                        break
+            logs.append(math.log(c[3] * c[5] / (c[2] * c[4])))
+        row = dict(cells=0, k_moment=0, sigma_v=0, pairs=n, p2=p[2], p3=p[3], p4=p[4], p5=p[5],
+                   delta=p[3] * p[5] / (p[2] * p[4]))
+        se = aggregate_static.within_sample_se(row)
+        self.assertAlmostEqual(wf.std(logs) / (se["delta"] / row["delta"]), 1.0, delta=0.12)
+
+
+class GlobalFluctuations(unittest.TestCase):
+    def test_stats_exact(self):
+        n, vmin = 100, 0.693786
+        vt = [130.0, 131.0, 129.5, 130.5]
+        s = aggregate_global.stats(vt, n, vmin)
+        m = sum(vt) / 4
+        var = sum((x - m) ** 2 for x in vt) / 3
+        self.assertAlmostEqual(s["sigma_vn"], math.sqrt(var), places=12)
+        self.assertAlmostEqual(s["k_glob"], (m - n * vmin) ** 2 / var, places=9)
+        self.assertAlmostEqual(s["chi_glob"], var / (m - n * vmin), places=12)
+        self.assertAlmostEqual(s["k_glob_per_grain"] * n, s["k_glob"], places=9)
+        self.assertAlmostEqual(s["rho"], n * math.pi / 6 / m, places=14)
+
+
+class KGamma(unittest.TestCase):
+    def test_density_normalised_with_unit_mean(self):
+        # Simpson's rule on [0, 12] with 6000 intervals: error far below 1e-8 for these smooth densities.
+        for k in (5.586, 12.0, 25.0):
+            h = 12.0 / 6000
+            xs = [i * h for i in range(6001)]
+            w = [1 if i in (0, 6000) else (4 if i % 2 else 2) for i in range(6001)]
+            area = sum(wi * aggregate_volumes.kgamma(x, k) for wi, x in zip(w, xs)) * h / 3
+            mean = sum(wi * x * aggregate_volumes.kgamma(x, k) for wi, x in zip(w, xs)) * h / 3
+            self.assertAlmostEqual(area, 1.0, delta=1e-8)
+            self.assertAlmostEqual(mean, 1.0, delta=1e-8)
+
+
+class Lattice(unittest.TestCase):
+    def test_fcc_geometry(self):
+        pts, side = lattice.lattice(3, 0.0, random.Random(1))
+        self.assertEqual(len(pts), 108)
+        self.assertAlmostEqual(side, 3 * math.sqrt(2), places=14)
+        self.assertTrue(all(0 < c < side for p in pts for c in p))
+        dmin = min(math.dist(a, b) for i, a in enumerate(pts) for b in pts[i + 1:])
+        self.assertAlmostEqual(dmin, 1.0, places=12)  # nearest neighbours at d = 1 (inside the box)
+        self.assertAlmostEqual(side ** 3 / len(pts), 1 / math.sqrt(2), places=12)  # = the FCC cell volume
+
+
+class Transitions(unittest.TestCase):
+    def test_steepest_finds_planted_step(self):
+        pts = [(0.50, 0.20), (0.53, 0.21), (0.55, 0.22), (0.57, 0.60), (0.59, 0.62)]
+        self.assertAlmostEqual(paper_numbers.steepest(pts, "delta", 0.45, 0.6), 0.56, places=12)
+        self.assertTrue(math.isnan(paper_numbers.steepest(pts, "delta", 0.7, 0.8)))
+
+    def test_macro_names_are_letters(self):
+        self.assertEqual(paper_numbers.macro_name("exp_finney1970_rho"), "gpExpFinneyOneNineSevenZeroRho")
+
+
+class Files(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+        self.old = os.getcwd()
+        os.chdir(self.dir)
+
+    def tearDown(self):
+        os.chdir(self.old)
+
+    def test_seal_and_check_catch_a_flipped_byte(self):
+        wf.write_text("a.txt", "some data\n")
+        wf.seal("a.sha256", ["a.txt"])
+        wf.check(["a.sha256"])
+        with open("a.txt", "r+b") as f:
+            f.seek(3)
+            f.write(b"E")
+        with self.assertRaises(SystemExit) as e:
+            wf.check(["a.sha256"])
+        self.assertIn("a.txt: MISMATCH", str(e.exception))
+
+    def test_split_json_keeps_number_text(self):
+        with open("raw.json", "w") as f:
+            f.write('{"n": 10, "packing_fraction": 0.56200000000000006, "wall_seconds": 1.5, '
+                    '"collisions_per_second": 2e5, "p": {"2": 0.10000000000000001}}\n')
+        split_json.main("raw.json", "kept.json", "timing.json")
+        kept = open("kept.json").read()
+        self.assertIn("0.56200000000000006", kept)  # not re-rounded to 0.562
+        self.assertNotIn("wall_seconds", kept)
+        self.assertEqual(json.load(open("timing.json")), {"wall_seconds": 1.5, "collisions_per_second": 2e5})
+        self.assertEqual(json.load(open("kept.json"))["p"], {"2": 0.1})
+        self.assertFalse(os.path.exists("raw.json"))
+
+    def test_tolerant_comparison(self):
+        with open("r.tsv", "w") as f:
+            f.write("a\tb\n1.0\tNaN\n")
+        with open("s.tsv", "w") as f:
+            f.write("a\tb\n1.0000000000001\tNaN\n")
+        self.assertTrue(compare_manifest.numbers_close("r.tsv", "s.tsv", 1e-9)[0])
+        with open("s.tsv", "w") as f:
+            f.write("a\tb\n1.001\tNaN\n")
+        self.assertFalse(compare_manifest.numbers_close("r.tsv", "s.tsv", 1e-9)[0])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=1)
