@@ -14,7 +14,7 @@ seed: 2008
 granpack: build/bin/granpack
 
 # The smallest Voronoi cell of an equal-sphere packing: the regular dodecahedron around the grain (d^3).
-vmin: 0.693786
+vmin: 0.69378637856443959     # = 10 sqrt(130 - 58 sqrt 5) (d/2)^3, as granpack voronoi uses it
 
 # Bootstrap over replicates (resampling packings, not cells): standard errors and transition intervals.
 # Python's random.Random (Mersenne Twister, a fixed algorithm) seeded per statistic: same numbers everywhere.
@@ -63,8 +63,9 @@ stability:
     jitters: [0.0, 1.0e-15, 1.0e-14, 1.0e-13, 1.0e-12, 1.0e-11, 1.0e-10, 1.0e-9, 1.0e-8, 1.0e-7, 1.0e-6]
     # A cell is wrong when |V - d^3/sqrt 2| / (d^3/sqrt 2) exceeds base + per_jitter * eps: a jitter eps moves
     # each of the 12 faces (area 0.35 d^2) by at most ~eps, changing an honest cell by < 12 * 0.35 / 0.707 ~ 6 eps;
-    # 100 eps leaves room for that, and base = 1e-9 is the accuracy the engine promises on exact lattices.
-    tolerance: {base: 1.0e-9, per_jitter: 100}
+    # 100 eps leaves room for that, and base = 1e-9 is the accuracy the engine promises on exact lattices;
+    # voro++'s command line prints volumes to 6 significant digits (relative resolution 1e-6): its base.
+    tolerance: {base: 1.0e-9, voropp_printed: 1.0e-6, per_jitter: 100}
     seed: 7
   ls_pressure:                    # LS stopped at increasing reduced pressure: density, gaps, overlaps
     n: 200

@@ -338,7 +338,7 @@ def stability_jt_stems():
 
 
 def stability_sums():
-    return ([sums("volumes", s) for s in fcc_stems()]
+    return ([sums("stability", f"{s}.voronoi") for s in fcc_stems()]
             + [sums("stability", f"{s}.voropp") for s in fcc_stems()]
             + [sums("stability", s) for s in stability_ls_stems() + stability_jt_stems()]
             + [sums("tables", "points"), sums("tables", "packings")])
@@ -355,7 +355,7 @@ def paper_sizes():
             "poisson_samples": S["poisson"]["replicates"], "global_runs": GL["runs"],
             "global_n_min": min(GL["sizes"]), "global_n_max": max(GL["sizes"]), "global_rates": len(GL["rates"]),
             "cutoff": fmt(config["cna"]["cutoff"]), "cutoff_min": fmt(min(config["cna"]["sweep"])),
-            "cutoff_max": fmt(max(config["cna"]["sweep"])), "vmin": fmt(config["vmin"]),
+            "cutoff_max": fmt(max(config["cna"]["sweep"])), "vmin": f"{config['vmin']:.6f}",
             "packings_total": len(set(all_static_stems()) | set(all_global_stems()) | set(speed_analysed_stems()))}
 
 

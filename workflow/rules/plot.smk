@@ -9,9 +9,9 @@ TABLES = ["packings", "points", "global", "stability", "precision"]
 FIGURE_FILES = [f"figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
 SIDECARS = sorted(
     {sums("packings", s) for s in all_static_stems() + all_global_stems() + speed_analysed_stems() + fcc_stems()}
-    | {sums("voronoi", s) for s in voronoi_stems() + fcc_stems()}
+    | {sums("voronoi", s) for s in voronoi_stems()}
     | {sums("cna", s) for s in cna_stems()}
-    | {sums("volumes", s) for s in fcc_stems() + [d["stem"] for d in distribution_stems()]}
+    | {sums("volumes", d["stem"]) for d in distribution_stems()}
     | set(stability_sums())
     | {sums("stability", s) for s in fcc_stems()}
     | {sums("tables", t) for t in TABLES}

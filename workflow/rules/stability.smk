@@ -78,10 +78,42 @@ rule volumes_text:
         **WILDCARDS,
     params:
         job=JOB,
+        dump="workflow/scripts/h5volumes.sh",
         dataset=VOLUMES_DATASET,
     shell:
         "{params.job} --check {input.sums} --seal {output.sums} --sealed {output.txt} --"
-        " h5dump -d {params.dataset} -y -w 0 -m %.17g -o {output.txt} {input.volumes} > {log} 2>&1"
+        " {params.dump} {input.volumes} {params.dataset} {output.txt} 2> {log}"
+
+
+rule fcc_voronoi:
+    """granpack voronoi on the jittered lattice; a failure is a stability result (its message is kept)."""
+    input:
+        granpack=GRANPACK,
+        h5="results/packings/fcc/c{cells}/eps{eps}.h5",
+        sums="results/sha256/packings/fcc/c{cells}/eps{eps}.sha256",
+    output:
+        json="results/stability/fcc/c{cells}/eps{eps}.voronoi.json",
+        status="results/stability/fcc/c{cells}/eps{eps}.voronoi_status.json",
+        txt="results/stability/fcc/c{cells}/eps{eps}.volumes.txt",
+        sums="results/sha256/stability/fcc/c{cells}/eps{eps}.voronoi.sha256",
+    log:
+        "results/logs/stability/fcc/c{cells}/eps{eps}.voronoi.log",
+    wildcard_constraints:
+        **WILDCARDS,
+    params:
+        job=JOB,
+        dump="workflow/scripts/h5volumes.sh",
+        seal="workflow/scripts/sums.sh",
+        dataset=VOLUMES_DATASET,
+        h5=lambda w: f"results/stability/fcc/c{w.cells}/eps{w.eps}.volumes.h5",
+    shell:
+        "(rm -f {params.h5}"
+        " && {params.job} --check {input.sums} --allow-failure {output.status} --stdout {output.json} --"
+        " {input.granpack} voronoi {input.h5} --out {params.h5} --json"
+        " && if [ -e {params.h5} ]; then {params.dump} {params.h5} {params.dataset} {output.txt};"
+        " else : > {output.txt}; fi"
+        " && {params.seal} seal {output.sums} {output.json} {output.status} {output.txt}"
+        " $(test -e {params.h5} && echo {params.h5})) 2> {log}"
 
 
 rule stability_ls:
@@ -149,7 +181,7 @@ rule stability_jt:
 
 rule aggregate_stability:
     input:
-        fcc_volumes=[f"results/analysis/{s}.volumes.txt" for s in fcc_stems()],
+        fcc_volumes=[f"results/stability/{s}.volumes.txt" for s in fcc_stems()],
         fcc_voropp=[f"results/stability/{s}.voropp.txt" for s in fcc_stems()],
         ls=[f"results/stability/{s}.json" for s in stability_ls_stems()],
         jt=[f"results/stability/{s}.json" for s in stability_jt_stems()],

@@ -87,9 +87,10 @@ properties:
           tolerance:
             type: object
             additionalProperties: false
-            required: [base, per_jitter]
+            required: [base, voropp_printed, per_jitter]
             properties:
               base: {type: number, exclusiveMinimum: 0}
+              voropp_printed: {type: number, exclusiveMinimum: 0}
               per_jitter: {type: number, minimum: 0}
           seed: {type: integer, minimum: 0}
       ls_pressure:

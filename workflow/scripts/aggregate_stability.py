@@ -46,14 +46,25 @@ def main(sm):
     count = 4 * fcc["cells"] ** 3
     table, fig = [], []
     for stem, eps, gp_path, vp_path in zip(sm.params.fcc_stems, fcc["jitters"], sm.input.fcc_volumes, sm.input.fcc_voropp):
+        status = wf.read_json(f"results/stability/{stem}.voronoi_status.json")
         gv = h5dump_values(gp_path)
         vv = voropp_volumes(vp_path)
-        tol = fcc["tolerance"]["base"] + fcc["tolerance"]["per_jitter"] * eps
-        for method, vols in (("granpack voronoi", gv), ("voro++ 0.4.6 (Debian)", list(vv.values()))):
+        t = fcc["tolerance"]
+        for method, vols, base in (("granpack voronoi", gv, t["base"]),
+                                   ("voro++ 0.4.6 (Debian)", list(vv.values()), t["voropp_printed"])):
+            tol = base + t["per_jitter"] * eps
+            condition = f"FCC, {count} grains, jitter +-{eps:g} d"
+            if method.startswith("granpack") and status["exit_status"] != 0:
+                fig.append(dict(panel="voronoi", method=method, x=eps, status="failed"))
+                table.append(dict(method=method, condition=condition, outcome="FAILS",
+                                  measured=f"exit {status['exit_status']}: {status['message']}",
+                                  remedy="to be fixed in the engine (reported); figures are not affected unless "
+                                         "a packing's volumes are this close to equal"))
+                continue
             bad, worst = wrong(vols, count, tol)
             fig.append(dict(panel="voronoi", method=method, x=eps, y=bad, y2=worst, status="ok"))
-            table.append(dict(method=method, condition=f"FCC, {count} grains, jitter +-{eps:g} d",
-                              measured=f"{bad} of {count} cells wrong or missing (|dV|/V > {tol:g}); "
+            table.append(dict(method=method, condition=condition,
+                              measured=f"{bad} of {count} cells wrong or missing (|dV|/V > {tol:.3g}); "
                                        f"largest error {worst:.3g}",
                               outcome="exact" if bad == 0 else "FAILS",
                               remedy=("every figure uses granpack's own exact Voronoi engine"
