@@ -120,3 +120,17 @@ rule precision:
         profile=PROFILE,
     script:
         "../scripts/precision.py"
+
+
+rule cost_estimate:
+    """The profile's CPU time by job kind, from the cost model (README, "Sizing"); not part of figures:
+    snakemake cost_estimate --config profile=paper."""
+    output:
+        table=f"results/timing/cost_{PROFILE}.tsv",
+    log:
+        f"results/logs/cost_{PROFILE}.log",
+    params:
+        rows=cost_rows(),
+        profile=PROFILE,
+    script:
+        "../scripts/cost_estimate.py"

@@ -392,3 +392,35 @@ def expected_rows():
         "figures/fig_volumes.tsv": 48 * len(distribution_stems())
         + len([m for m in MISSING if f"exp:{m}" in S["distributions"]]),
     }
+
+
+def cost_rows():
+    """Estimated CPU seconds of every granpack job of this profile, by kind (the cost model above)."""
+    rows = {}
+
+    def add(kind, key, seconds):
+        r = rows.setdefault((kind, key), dict(kind=kind, setting=key, jobs=0, cpu_seconds=0.0))
+        r["jobs"] += 1
+        r["cpu_seconds"] += seconds
+
+    for stem in sorted(set(all_static_stems()) | set(all_global_stems()) | set(speed_analysed_stems())):
+        parts = stem.split("/")
+        kind, n = parts[0], grains(stem)
+        if kind == "ls":
+            add("generate ls (jammed)", f"N={n} G={parts[2][1:]}", cpu_seconds("ls", n, float(parts[2][1:])))
+        elif kind == "lsa":
+            add("generate ls (arrested)", f"N={n} G={parts[2][1:]}",
+                cpu_seconds("lsa", n, float(parts[2][1:]), float(parts[3][3:])))
+        elif kind == "jt":
+            add("generate jt", f"N={n} C={parts[2][1:]}", cpu_seconds("jt", n, float(parts[2][1:])))
+    for stem in voronoi_stems():
+        add("voronoi", f"N={grains(stem)}", cpu_seconds("voronoi", grains(stem)))
+    for stem in cna_stems():
+        add("cna", f"N={grains(stem)}", len(cna_cutoffs()) * cpu_seconds("cna", grains(stem)))
+    s = ST["ls_pressure"]
+    for p in s["pressures"]:
+        add("stability ls", f"N={s['n']}", cpu_seconds("ls", s["n"], s["rate"]))
+    s = ST["jt_contraction"]
+    for c in s["contractions"]:
+        add("stability jt", f"N={s['n']}", cpu_seconds("jt", s["n"], c))
+    return sorted(rows.values(), key=lambda r: (r["kind"], -r["cpu_seconds"]))
