@@ -130,6 +130,37 @@ def main():
                 cut.append([series, c, rho, rho_se, *noisy(delta(p), 0.004)])
     write(os.path.join(out, "cutoffs_pq.tsv"), ["series", "cutoff", "rho", "rho_se", "delta", "delta_se"], cut)
 
+    write(os.path.join(out, "stability.tsv"), ["method", "input", "failure", "what the project does"], [
+        ["synthetic engine A", "FCC jittered by 1e-12", "0 of 4000 cells wrong", "nothing needed"],
+        ["synthetic engine B", "FCC jittered by 1e-12", "32 of 4000 cells wrong", "not used"],
+    ])
+    write_numbers(os.path.join(sys.argv[1], "results", "paper", "numbers.tex"))
+
+
+FIGURES = ("fig1_pq", "fig2_delta", "fig3_sigma", "fig4_k", "fig5_chi", "fig6_global_sigma", "fig7_global_k_chi",
+           "kgamma", "cutoffs_pq", "entropy", "stability", "speed_accuracy")
+
+
+def write_numbers(path):
+    """The run's numbers as the workflow would write them, all marked synthetic where they show in the PDF."""
+    numbers = {
+        "run/profile": "synthetic-fixture", "run/cpu_hours": "0", "run/paper_cpu_hours": "0",
+        "ls/n": "1000", "ls/rates": "500,\\ldots,10^{-5}", "ls/rate_count": "15", "ls/replicates": "1",
+        "ls/arrested_fractions": "0.10,\\ldots,0.55", "ls/arrested_rate": "10^{-3}", "ls/max_pressure": "10^{12}",
+        "ls/events_per_cycle": "20", "jt/n": "1000", "jt/count": "8", "jt/contractions": "10^{-2},\\ldots,10^{-5}",
+        "jt/initial_fraction": "0.74", "poisson/n": "10^5", "poisson/samples": "1", "finney/n": "4021",
+        "finney/interior": "1000", "finney/margin": "2", "cna/cutoffs": "1.05,\\ldots,1.4",
+        "global/sizes": "200,1000,10^4", "global/runs": "200", "global/rates": "500,\\ldots,5\\times10^{-4}",
+    }
+    for f in FIGURES:
+        numbers.update({f"fig/{f}/profile": "synthetic-fixture", f"fig/{f}/sizes": "$N=$ none (synthetic)",
+                        f"fig/{f}/seeds": "none", f"fig/{f}/cpu": "0\\,s"})
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write("% " + MARK[2:] + "\n")
+        for k, v in numbers.items():
+            fh.write(f"\\gpset{{{k}}}{{{v}}}\n")
+
 
 if __name__ == "__main__":
     main()

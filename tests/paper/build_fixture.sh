@@ -1,0 +1,18 @@
+#!/bin/bash
+# Builds the paper from the SYNTHETIC fixture tables (tests/paper/fixtures) in a fresh directory: a test of the
+# paper's build machinery (claims script, generated macros, LaTeX, reproducibility settings), not of physics.
+# `make paper` never reads the fixtures.
+#   tests/paper/build_fixture.sh TREE    (TREE is made anew: paper/, results/, figures/; PDF: TREE/paper/paper.pdf)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+tree=$1
+rm -rf "$tree"
+mkdir -p "$tree/paper"
+# The paper's sources only (no build products of an earlier run in the working tree).
+(cd "$root/paper" && cp -r --parents Makefile latexmkrc check-inputs.sh ./*.tex ./*.bib sections "$tree/paper/")
+cp -r "$root/tests/paper/fixtures/results" "$tree/results"
+/usr/bin/python3 "$root/workflow/scripts/paper_claims.py" --tables "$tree/results/tables" --out-dir "$tree/results/paper"
+/usr/bin/python3 "$root/workflow/scripts/paper_table.py" "$tree/results/tables/stability.tsv" \
+  "$tree/results/paper/stability-table.tex"
+"$root/tests/paper/fixture_figures.sh" "$tree"
+make -s -C "$tree/paper"
