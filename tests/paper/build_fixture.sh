@@ -5,7 +5,7 @@
 #   tests/paper/build_fixture.sh TREE    (TREE is made anew: paper/, results/, figures/; PDF: TREE/paper/paper.pdf)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-tree=$1
+tree=$(realpath -m "$1")
 rm -rf "$tree"
 mkdir -p "$tree/paper"
 # The paper's sources only (no build products of an earlier run in the working tree).

@@ -3,7 +3,7 @@
 # that it is a fixture. Never used by `make paper` (the workflow draws the real ones).
 #   tests/paper/fixture_figures.sh TREE    (TREE has paper/ and gets figures/)
 set -euo pipefail
-tree=$1
+tree=$(realpath -m "$1")
 mkdir -p "$tree/figures"
 "$tree/paper/check-inputs.sh" --list | sed -n 's|^figures/\(.*\)\.pdf$|\1|p' | while read -r id; do
   gnuplot <<GP

@@ -58,12 +58,13 @@ def scientific(x, significant=2):
     if x == 0:
         return "0"
     e = math.floor(math.log10(abs(x)))
-    if -2 <= e <= 4:
+    if -2 <= e < 4:
         return number(x, significant=significant)
-    m = x / 10 ** e
-    if round(m, significant - 1) >= 10:
+    m = round(x / 10 ** e, significant - 1)
+    if abs(m) >= 10:
         m, e = m / 10, e + 1
-    return f"{number(m, significant - 1)}\\times10^{{{e}}}"
+    mantissa = number(m, significant - 1).rstrip("0").rstrip(".")
+    return f"10^{{{e}}}" if mantissa == "1" else f"{mantissa}\\times10^{{{e}}}"
 
 
 class Macros:

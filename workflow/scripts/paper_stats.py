@@ -128,7 +128,8 @@ def two_line_fit(xs, ys, ws, min_side=3, reach=None, known_errors=True):
         left, right, one = sums.line(a, i), sums.line(i, b), sums.line(a, b)
         two = left.sse + right.sse
         dof = b - a - 4
-        f = 0.5 * (one.sse - two) / max(two / dof, 1e-300 * max(one.sse, 1e-300))
+        residual = max(two / dof, 1e-12 * one.sse / dof)  # an exact two-line fit is a large F, not a division by 0
+        f = 0.5 * (one.sse - two) / residual if residual > 0 else 0.0  # (one exact line: no break at all)
         if best is None or f > best[0]:
             best = (f, i, a, b, left, right, two / dof)
     if best is None:

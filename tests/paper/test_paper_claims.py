@@ -1,0 +1,228 @@
+#!/usr/bin/python3
+"""Tests of the claims machinery (workflow/scripts/paper_stats.py, paper_claims.py, paper_tsv.py).
+
+    /usr/bin/python3 tests/paper/test_paper_claims.py      (standard library unittest; run by
+                                                             tests/cli/paper_machinery.sh under ctest)
+
+The estimators are checked against exact answers (noise-free data), against their own stated error bars
+(calibration over many noise draws), and on the SYNTHETIC fixture tables, whose planted transitions at 0.555 and
+0.645 the claims must find, while a curve without a change must never be judged "reproduced".
+"""
+import math
+import os
+import random
+import shutil
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
+import paper_claims as pc  # noqa: E402
+import paper_latex as tex  # noqa: E402
+import paper_stats as st  # noqa: E402
+from paper_tsv import TableError, read_table  # noqa: E402
+
+FIXTURES = os.path.join(ROOT, "tests", "paper", "fixtures", "results", "tables")
+
+
+def piecewise(xs, at, left, right):
+    """y = left(x) below `at`, right(x) above: two lines (intercept, slope) meeting or not."""
+    (l0, l1), (r0, r1) = left, right
+    return [(l0 + l1 * x) if x < at else (r0 + r1 * x) for x in xs]
+
+
+class TwoLineFit(unittest.TestCase):
+    xs = [0.40, 0.45, 0.50, 0.55, 0.56, 0.57, 0.58, 0.59, 0.60]
+
+    def test_exact_jump_and_slopes(self):
+        ys = piecewise(self.xs, 0.555, (0.1, 0.2), (0.5, -0.3))
+        fit = st.two_line_fit(self.xs, ys, [1.0] * len(ys), min_side=3, reach=5)
+        self.assertEqual(fit["location"], 0.555)
+        self.assertEqual(fit["bracket"], (0.55, 0.56))
+        # Exact data: the lines are recovered to round-off (values O(1), a handful of sums: 1e-12 is generous).
+        self.assertAlmostEqual(fit["jump"], (0.5 - 0.3 * 0.555) - (0.1 + 0.2 * 0.555), delta=1e-12)
+        self.assertAlmostEqual(fit["slope_change"], -0.5, delta=1e-9)
+
+    def test_curvature_far_from_the_gap_does_not_move_the_break(self):
+        # A parabola on the right plus a jump at 0.555: with reach the break stays at the jump.
+        xs = [0.40, 0.45, 0.50, 0.55] + [0.56 + 0.01 * i for i in range(10)]
+        ys = [0.2 + 0.1 * x for x in xs[:4]] + [0.4 + 40 * (x - 0.56) ** 2 for x in xs[4:]]
+        fit = st.two_line_fit(xs, ys, [1e4] * len(xs), min_side=3, reach=5)
+        self.assertEqual(fit["location"], 0.555)
+
+    def test_too_few_points(self):
+        self.assertIsNone(st.two_line_fit([0.1, 0.2, 0.3, 0.4, 0.5], [1, 2, 3, 4, 5], [1] * 5, min_side=3))
+
+    def test_jump_error_is_calibrated(self):
+        # With the split fixed by a large jump, the scatter of the fitted jump over noise draws must match the
+        # stated jump_se. 600 draws estimate a standard deviation to 1/sqrt(2*599) = 2.9%; allow 10% (3.5 sigma).
+        se = 0.01
+        truth = piecewise(self.xs, 0.555, (0.1, 0.2), (0.8, -0.3))
+        rng = random.Random(1)
+        jumps, stated = [], []
+        for _ in range(600):
+            ys = [y + rng.gauss(0, se) for y in truth]
+            fit = st.two_line_fit(self.xs, ys, [1 / se ** 2] * len(ys), 3, 5, known_errors=True)
+            self.assertEqual(fit["location"], 0.555)
+            jumps.append(fit["jump"])
+            stated.append(fit["jump_se"])
+        mean = sum(jumps) / len(jumps)
+        spread = math.sqrt(sum((j - mean) ** 2 for j in jumps) / (len(jumps) - 1))
+        # The error-bar value of jump_se is that of the noise-free fit (no residual to inflate it); a noisy fit
+        # states at least that.
+        exact = st.two_line_fit(self.xs, truth, [1 / se ** 2] * len(truth), 3, 5, known_errors=True)["jump_se"]
+        self.assertLess(abs(spread / exact - 1), 0.10)
+        self.assertGreaterEqual(min(stated), exact * (1 - 1e-12))
+
+
+class Breakpoint(unittest.TestCase):
+    def test_interval_covers_a_noisy_jump(self):
+        xs = [0.40, 0.45, 0.50, 0.55, 0.562, 0.57, 0.58, 0.59, 0.60, 0.61]
+        truth = piecewise(xs, 0.556, (0.1, 0.2), (0.4, 0.1))
+        rng = random.Random(2)
+        curve = st.Curve([(x, y + rng.gauss(0, 0.01), 0.01) for x, y in zip(xs, truth)])
+        fit = st.breakpoint(curve, 3, 5, draws=500)
+        self.assertEqual(fit["location"], 0.556)
+        self.assertLessEqual(fit["ci"][0], 0.556)
+        self.assertGreaterEqual(fit["ci"][1], 0.556)
+        z, sign = pc.change_z(fit)
+        # The jump is 0.4+0.0556-0.1-0.1112 = 0.244, its error ~0.01: far above the 3-sigma threshold.
+        self.assertGreater(z, 10)
+        self.assertEqual(sign, 1)
+
+    def test_same_input_same_answer(self):
+        curve = st.Curve([(0.1 * i, math.sin(i), 0.05) for i in range(10)])
+        self.assertEqual(st.breakpoint(curve, 3, 5, draws=200), st.breakpoint(curve, 3, 5, draws=200))
+
+
+class Lines(unittest.TestCase):
+    def test_exact_line(self):
+        line = st.weighted_line(st.Curve([(x, 2 - 3 * x, 0.1) for x in (0.1, 0.2, 0.4, 0.7)]))
+        self.assertAlmostEqual(line["slope"], -3, delta=1e-12)
+        self.assertAlmostEqual(line["intercept"], 2, delta=1e-12)
+        self.assertAlmostEqual(line["r2"], 1, delta=1e-12)
+        # Known errors, perfect fit: slope_se = se / sqrt(sum (x - mean)^2), no inflation.
+        xs = (0.1, 0.2, 0.4, 0.7)
+        m = sum(xs) / 4
+        self.assertAlmostEqual(line["slope_se"], 0.1 / math.sqrt(sum((x - m) ** 2 for x in xs)), delta=1e-12)
+
+    def test_interpolate_and_crossings(self):
+        c = st.Curve([(0.0, -1.0, 0.1), (1.0, 1.0, 0.1), (2.0, 3.0, 0.3)])
+        y, se, slope = st.interpolate(c, 0.25)
+        self.assertAlmostEqual(y, -0.5, delta=1e-15)
+        self.assertAlmostEqual(se, math.hypot(0.75 * 0.1, 0.25 * 0.1), delta=1e-15)
+        self.assertEqual(slope, 2.0)
+        self.assertIsNone(st.interpolate(c, 2.5))
+        self.assertEqual(st.zero_crossings(c), [0.5])
+
+
+class ChiSquare(unittest.TestCase):
+    def test_known_quantiles(self):
+        # Tabulated 5% and 95% points of chi^2 (to the digits given, 16 significant): the tail must be exact
+        # to 1e-10.
+        self.assertAlmostEqual(st.chi2_sf(3.841458820694124, 1), 0.05, delta=1e-10)
+        self.assertAlmostEqual(st.chi2_sf(18.307038053275146, 10), 0.05, delta=1e-10)
+        self.assertAlmostEqual(st.chi2_sf(0.10258658877510107, 2), 0.95, delta=1e-10)
+        for x in (0.5, 2.0, 7.0, 30.0):  # two degrees of freedom: exactly exp(-x/2)
+            self.assertAlmostEqual(st.chi2_sf(x, 2), math.exp(-x / 2), delta=1e-13)
+
+    def test_consistency(self):
+        mean, chi2, dof, p = st.consistency([(1.0, 0.1), (1.2, 0.1), (1.1, 0.2)])
+        self.assertAlmostEqual(mean, (100 * 1.0 + 100 * 1.2 + 25 * 1.1) / 225, delta=1e-12)  # weights 1/se^2
+        self.assertEqual(dof, 2)
+        self.assertAlmostEqual(p, math.exp(-chi2 / 2), delta=1e-13)
+
+
+class Verdicts(unittest.TestCase):
+    def fit(self, location, jump, jump_se, ci=None):
+        return {"location": location, "jump": jump, "jump_se": jump_se, "slope_change": 0.0,
+                "slope_change_se": 1.0, "ci": ci or (location, location)}
+
+    def test_location_rules(self):
+        rlp = pc.RLP
+        self.assertEqual(pc.verdict_location(self.fit(0.556, 1.0, 0.1), rlp), pc.REPRODUCED)
+        self.assertEqual(pc.verdict_location(self.fit(0.556, 0.1, 0.1), rlp), pc.PARTLY)     # inside, not sharp
+        self.assertEqual(pc.verdict_location(self.fit(0.575, 1.0, 0.1), rlp), pc.PARTLY)     # sharp, one width out
+        self.assertEqual(pc.verdict_location(self.fit(0.60, 1.0, 0.1), rlp), pc.NOT)
+        self.assertEqual(pc.verdict_location(self.fit(0.60, 1.0, 0.1, (0.55, 0.61)), rlp), pc.PARTLY)
+        self.assertEqual(pc.verdict_location(self.fit(0.556, 1.0, 0.1), rlp, sign=-1), pc.PARTLY)  # wrong sign
+        self.assertEqual(pc.verdict_location(None, rlp), pc.NOT)
+
+    def test_value_and_share_rules(self):
+        self.assertEqual(pc.verdict_value(1.9), pc.REPRODUCED)
+        self.assertEqual(pc.verdict_value(-3.9), pc.PARTLY)
+        self.assertEqual(pc.verdict_value(10, rel=0.005, rel_tol=0.01), pc.PARTLY)
+        self.assertEqual(pc.verdict_value(10), pc.NOT)
+        self.assertEqual(pc.verdict_share(8, 10), pc.REPRODUCED)
+        self.assertEqual(pc.verdict_share(5, 10), pc.PARTLY)
+        self.assertEqual(pc.verdict_share(4, 10), pc.NOT)
+        self.assertEqual(pc.verdict_share(0, 0), pc.NOT)
+
+
+class Fixtures(unittest.TestCase):
+    """The synthetic fixtures plant every claim; the machinery must find each one."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.results = {r.id: r for r in pc.evaluate(pc.Data(FIXTURES))}
+
+    def test_every_planted_claim_is_found(self):
+        wrong = {cid: (r.verdict, r.reason) for cid, r in self.results.items() if r.verdict != pc.REPRODUCED}
+        self.assertEqual(wrong, {})
+
+    def test_planted_locations(self):
+        # The fixture's changes sit between the points at 0.55 and 0.56 (RLP) and at 0.6432 and 0.6496 (RCP).
+        for cid in ("p2_rlp", "p4_rlp", "delta_rlp", "sigma_rlp", "k_rlp", "chi_rlp"):
+            self.assertEqual(self.results[cid].numbers["location"], "0.555", cid)
+        for cid in ("p3_rcp", "delta_rcp", "k_rcp"):
+            self.assertEqual(self.results[cid].numbers["location"], "0.646", cid)
+
+    def test_no_change_is_never_reproduced(self):
+        with tempfile.TemporaryDirectory() as d:
+            for f in os.listdir(FIXTURES):
+                shutil.copy(os.path.join(FIXTURES, f), d)
+            rows = read_table(os.path.join(FIXTURES, "fig3_sigma.tsv"))
+            with open(os.path.join(d, "fig3_sigma.tsv"), "w") as out:
+                out.write("series\tsample\trho\trho_se\tsigma_v\tsigma_v_se\n")
+                for r in rows:  # a straight line, no change anywhere
+                    out.write(f"{r['series']}\t{r['sample']}\t{r['rho']}\t{r['rho_se']}\t"
+                              f"{0.3 - 0.4 * float(r['rho']):.6f}\t0.0008\n")
+            res = {r.id: r for r in pc.evaluate(pc.Data(d))}
+        self.assertNotEqual(res["sigma_rlp"].verdict, pc.REPRODUCED)
+        self.assertNotEqual(res["sigma_rcp"].verdict, pc.REPRODUCED)
+
+    def test_missing_column_is_an_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            for f in os.listdir(FIXTURES):
+                shutil.copy(os.path.join(FIXTURES, f), d)
+            with open(os.path.join(d, "fig2_delta.tsv"), "w") as out:
+                out.write("series\trho\trho_se\tdelta\nls_jammed\t0.6\t0\t1.0\n")
+            with self.assertRaises(TableError) as e:
+                pc.evaluate(pc.Data(d))
+        self.assertIn("delta_se", str(e.exception))
+
+    def test_non_number_is_an_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "t.tsv")
+            with open(path, "w") as out:
+                out.write("rho\tk\n0.5\tabc\n")
+            with self.assertRaises(TableError) as e:
+                read_table(path, ("rho", "k"), ("rho", "k"))
+        self.assertIn("t.tsv:2", str(e.exception))
+
+
+class Formatting(unittest.TestCase):
+    def test_rounding_by_uncertainty(self):
+        self.assertEqual(tex.value_pm(5.60123, 0.0301), "5.601 \\pm 0.030")
+        self.assertEqual(tex.value_pm(39.877, 0.156), "39.88 \\pm 0.16")
+        self.assertEqual(tex.number(-0.00001, 3), "0.000")
+        self.assertEqual(tex.scientific(10000), "10^{4}")
+        self.assertEqual(tex.scientific(25000), "2.5\\times10^{4}")
+        self.assertEqual(tex.scientific(1e-5), "10^{-5}")
+        self.assertEqual(tex.scientific(1000), "1000")
+        self.assertEqual(tex.escape("a_b%"), "a\\_b\\%")
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=1)
