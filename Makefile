@@ -5,7 +5,8 @@
 #   make test-long  the slow statistical and stress tests (ctest label "slow")
 #   make bench      benchmarks -> results/timing/bench/*.tsv and a table on stdout
 #   make figures    the workflow: every figure (PROFILE=default|smoke|paper)
-#   make paper      the paper, paper/paper.pdf, from the workflow's figures and numbers
+#   make paper      the paper, paper/paper.pdf: the workflow for what it needs (PROFILE=default|smoke|paper),
+#                   then latexmk (paper/README.md)
 #   make verify     rehash every intermediate against results/MANIFEST.sha256
 #   make clean      remove build/ (results/ stays: remove it by hand to start from nothing)
 SHELL := /bin/bash
@@ -36,7 +37,8 @@ figures: build
 	snakemake figures --config profile=$(PROFILE)
 
 paper: build
-	$(MAKE) -C paper PROFILE=$(PROFILE)
+	snakemake --profile workflow/profiles/local paper --config profile=$(PROFILE)
+	$(MAKE) -C paper
 
 verify:
 	workflow/scripts/verify.sh

@@ -1,14 +1,14 @@
 # Builds paper/paper.pdf from what the workflow made: figures/*.pdf and results/paper/*.tex. The top-level
 # `make paper` runs the workflow first; run alone, this stops with the list of whatever is missing, and LaTeX
 # stops at the first generated number, figure or file that is not there (see gpmacros.tex). Settings that make
-# the PDF reproducible are in latexmkrc.
+# the PDF reproducible are in latexmkrc; latexmk's own chatter goes to paper/latexmk.log.
 SHELL := /bin/bash
 
 .PHONY: all inputs clean
 all: inputs
-	@latexmk -Werror -quiet paper.tex >/dev/null || { \
-	  echo "paper: LaTeX failed; the first errors of paper/paper.log:" >&2; \
-	  grep -m8 -A2 -E '^(!|\./.*:[0-9]+:)' paper.log >&2; exit 1; }
+	@latexmk -Werror -quiet paper.tex >latexmk.log 2>&1 || { \
+	  echo "paper: LaTeX failed (paper/latexmk.log, paper/paper.log); the first errors:" >&2; \
+	  grep -m8 -A2 -E '^(!|\./.*:[0-9]+:)' paper.log >&2 || tail -20 latexmk.log >&2; exit 1; }
 	@echo "paper: built paper/paper.pdf"
 
 inputs:
@@ -16,4 +16,4 @@ inputs:
 
 clean:
 	@latexmk -C -quiet >/dev/null 2>&1 || true
-	@rm -f paper.bbl paper.run.xml
+	@rm -f paper.bbl paper.run.xml latexmk.log

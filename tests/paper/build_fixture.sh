@@ -10,9 +10,11 @@ rm -rf "$tree"
 mkdir -p "$tree/paper"
 # The paper's sources only (no build products of an earlier run in the working tree).
 (cd "$root/paper" && cp -r --parents Makefile latexmkrc check-inputs.sh ./*.tex ./*.bib sections "$tree/paper/")
-cp -r "$root/tests/paper/fixtures/results" "$tree/results"
-/usr/bin/python3 "$root/workflow/scripts/paper_claims.py" --tables "$tree/results/tables" --out-dir "$tree/results/paper"
+cp -r "$root/tests/paper/fixtures/results" "$root/tests/paper/fixtures/figures" "$tree/"
+/usr/bin/python3 "$root/workflow/scripts/paper_claims.py" --points "$tree/results/tables/points.tsv" \
+  --global "$tree/results/tables/global.tsv" --cutoffs "$tree/figures/fig_cutoffs.tsv" \
+  --out-dir "$tree/results/paper/claims"
 /usr/bin/python3 "$root/workflow/scripts/paper_table.py" "$tree/results/tables/stability.tsv" \
-  "$tree/results/paper/stability-table.tex"
+  "$tree/results/paper/stability-table.tex" --label tab:stability --caption-macro stabilitycaption
 "$root/tests/paper/fixture_figures.sh" "$tree"
 make -s -C "$tree/paper"

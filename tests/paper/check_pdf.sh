@@ -1,12 +1,12 @@
 #!/bin/bash
 # Checks a built paper for what CI requires: every figure the sources ask for (\gpfigure) was included
 # (paper.log) and shows its provenance bracket in the text, and the claims table is in the PDF with every claim
-# of results/paper/claims.tsv and its verdict. Text comes from pdftotext.
-#   tests/paper/check_pdf.sh [TREE]    TREE holds paper/paper.pdf, paper/paper.log and results/paper/claims.tsv
+# of results/paper/claims/claims.tsv and its verdict. Text comes from pdftotext.
+#   tests/paper/check_pdf.sh [TREE]    TREE holds paper/paper.pdf, paper/paper.log and results/paper/claims/claims.tsv
 #                                     (default: the repository)
 set -uo pipefail
 tree=${1:-$(cd "$(dirname "$0")/../.." && pwd)}
-pdf=$tree/paper/paper.pdf log=$tree/paper/paper.log claims=$tree/results/paper/claims.tsv
+pdf=$tree/paper/paper.pdf log=$tree/paper/paper.log claims=$tree/results/paper/claims/claims.tsv
 fails=0
 fail() { echo "check_pdf: $*" >&2; fails=$((fails + 1)); }
 for f in "$pdf" "$log" "$claims"; do [ -f "$f" ] || { echo "check_pdf: missing $f" >&2; exit 1; }; done

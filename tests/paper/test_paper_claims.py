@@ -23,7 +23,19 @@ import paper_latex as tex  # noqa: E402
 import paper_stats as st  # noqa: E402
 from paper_tsv import TableError, read_table  # noqa: E402
 
-FIXTURES = os.path.join(ROOT, "tests", "paper", "fixtures", "results", "tables")
+FIXTURE_TREE = os.path.join(ROOT, "tests", "paper", "fixtures")
+FIXTURES = {"points": os.path.join(FIXTURE_TREE, "results", "tables", "points.tsv"),
+            "global": os.path.join(FIXTURE_TREE, "results", "tables", "global.tsv"),
+            "cutoffs": os.path.join(FIXTURE_TREE, "figures", "fig_cutoffs.tsv")}
+
+
+def copy_fixtures(d):
+    """The fixture tables in directory d, to be altered by a test: {name: path}."""
+    out = {}
+    for name, path in FIXTURES.items():
+        out[name] = os.path.join(d, os.path.basename(path))
+        shutil.copy(path, out[name])
+    return out
 
 
 def piecewise(xs, at, left, right):
@@ -180,27 +192,32 @@ class Fixtures(unittest.TestCase):
 
     def test_no_change_is_never_reproduced(self):
         with tempfile.TemporaryDirectory() as d:
-            for f in os.listdir(FIXTURES):
-                shutil.copy(os.path.join(FIXTURES, f), d)
-            rows = read_table(os.path.join(FIXTURES, "fig3_sigma.tsv"))
-            with open(os.path.join(d, "fig3_sigma.tsv"), "w") as out:
-                out.write("series\tsample\trho\trho_se\tsigma_v\tsigma_v_se\n")
-                for r in rows:  # a straight line, no change anywhere
-                    out.write(f"{r['series']}\t{r['sample']}\t{r['rho']}\t{r['rho_se']}\t"
-                              f"{0.3 - 0.4 * float(r['rho']):.6f}\t0.0008\n")
-            res = {r.id: r for r in pc.evaluate(pc.Data(d))}
+            paths = copy_fixtures(d)
+            rows = read_table(FIXTURES["points"])
+            header = list(rows[0].keys())
+            with open(paths["points"], "w") as out:
+                out.write("\t".join(header) + "\n")
+                for r in rows:  # sigma_v on a straight line: no change anywhere
+                    if r["status"] == "ok" and r["series"] != "poisson":
+                        r["sigma_v"] = f"{0.3 - 0.4 * float(r['rho']):.6f}"
+                    out.write("\t".join(r[h] for h in header) + "\n")
+            res = {r.id: r for r in pc.evaluate(pc.Data(paths))}
         self.assertNotEqual(res["sigma_rlp"].verdict, pc.REPRODUCED)
         self.assertNotEqual(res["sigma_rcp"].verdict, pc.REPRODUCED)
+        self.assertEqual(res["delta_rlp"].verdict, pc.REPRODUCED)  # the rest of the table is untouched
 
     def test_missing_column_is_an_error(self):
         with tempfile.TemporaryDirectory() as d:
-            for f in os.listdir(FIXTURES):
-                shutil.copy(os.path.join(FIXTURES, f), d)
-            with open(os.path.join(d, "fig2_delta.tsv"), "w") as out:
-                out.write("series\trho\trho_se\tdelta\nls_jammed\t0.6\t0\t1.0\n")
+            paths = copy_fixtures(d)
+            with open(paths["cutoffs"], "w") as out:
+                out.write("series\tpoint\tstatus\tcutoff\trho\trho_se\tdelta\nls_jammed\tG1\tok\t1.255\t0.6\t0\t1.0\n")
             with self.assertRaises(TableError) as e:
-                pc.evaluate(pc.Data(d))
+                pc.evaluate(pc.Data(paths))
         self.assertIn("delta_se", str(e.exception))
+
+    def test_missing_experiments_are_not_numbers(self):
+        # The fixture lists ANU sample A as missing: it must not enter any comparison.
+        self.assertNotIn("ANU", self.results["exp_pq"].reproduced)
 
     def test_non_number_is_an_error(self):
         with tempfile.TemporaryDirectory() as d:

@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """The claims table: each claim of Aste & Di Matteo against what this run's tables show, with a verdict by rule.
 
-    paper_claims.py --tables DIR --out-dir DIR
+    paper_claims.py --points results/tables/points.tsv --global results/tables/global.tsv
+                    --cutoffs figures/fig_cutoffs.tsv --out-dir results/paper/claims
 
-reads the figure tables named in TABLES from DIR (the workflow's results/tables) and writes, into the output
-directory, `claims.tsv` (every claim with its estimate, interval, method, verdict and reason), `claims-table.tex`
-(the table the paper prints) and `claims-macros.tex` (every number the paper's text quotes about the claims, and
-the thresholds of the verdict rules, so that the text and the rules cannot drift apart).
+reads the workflow's tables (the columns named in TABLES) and writes, into the output directory, `claims.tsv`
+(every claim with its estimate, interval, method, verdict and reason), `table.tex` (the rows of the table the
+paper prints) and `macros.tex` (what the paper's text quotes about each claim, and the thresholds of the
+verdict rules, so that the text and the rules cannot drift apart).
 
 Transition locations come from the two-line breakpoint fit of paper_stats (a claim's window, Monte Carlo 95%
 interval), never from a figure. The verdict rules are the functions `verdict_*` below; the paper states them by
@@ -23,21 +24,15 @@ import paper_latex as tex  # noqa: E402
 import paper_stats as st  # noqa: E402
 from paper_tsv import TableError, die, read_table  # noqa: E402
 
-# The tables this script reads (the workflow's figure tables): file name, required columns.
-COMMON = ("series", "rho", "rho_se")
+# The workflow's tables this script reads, and the columns it needs from each.
+POINT_STATS = ("rho", "p2", "p3", "p4", "p5", "delta", "sigma_v", "k_moment", "k_mle", "chi_moment")
 TABLES = {
-    "pq": ("fig1_pq.tsv", COMMON + ("p2", "p2_se", "p3", "p3_se", "p4", "p4_se", "p5", "p5_se")),
-    "delta": ("fig2_delta.tsv", COMMON + ("delta", "delta_se")),
-    "sigma": ("fig3_sigma.tsv", COMMON + ("sigma_v", "sigma_v_se")),
-    "k": ("fig4_k.tsv", COMMON + ("k_moment", "k_moment_se", "k_mle", "k_mle_se")),
-    "chi": ("fig5_chi.tsv", COMMON + ("chi", "chi_se")),
-    "global_sigma": ("fig6_global_sigma.tsv", ("n", "growth_rate", "runs", "rho", "rho_se", "sigma_n_over_sqrt_n",
-                                               "sigma_n_over_sqrt_n_se")),
-    "global_k": ("fig7_global_k_chi.tsv", ("n", "growth_rate", "runs", "rho", "rho_se", "k_global", "k_global_se",
-                                           "chi_global", "chi_global_se")),
-    "cutoffs": ("cutoffs_pq.tsv", ("series", "cutoff", "rho", "rho_se", "delta", "delta_se")),
+    "points": ("series", "point", "label", "status") + tuple(c for k in POINT_STATS for c in (k, k + "_se")),
+    "global": ("n", "rate", "runs", "rho", "rho_se", "sigma_over_sqrt_n", "sigma_over_sqrt_n_se",
+               "k_glob_per_grain", "k_glob_per_grain_se", "chi_glob", "chi_glob_se"),
+    "cutoffs": ("series", "point", "status", "cutoff", "rho", "rho_se", "delta", "delta_se"),
 }
-NON_NUMERIC = {"series", "sample", "label", "profile"}
+NON_NUMERIC = {"series", "point", "label", "status", "se_method", "stem"}
 
 # Verdict rules (quoted in the paper through claims-macros.tex).
 SIMULATED = ("ls_arrested", "ls_jammed", "jt")
@@ -65,19 +60,19 @@ REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not"
 
 
 class Data:
-    """The figure tables, read once each, with the columns the claims need checked on reading."""
+    """The workflow's tables, read once each with the columns the claims need checked; only rows whose status
+    is "ok" take part (a missing experiment is a row with another status and no numbers)."""
 
-    def __init__(self, directory):
-        self.directory = directory
+    def __init__(self, paths):
+        self.paths = paths
         self.tables = {}
 
     def rows(self, name):
         if name not in self.tables:
-            file, required = TABLES[name]
-            path = os.path.join(self.directory, file)
-            header = _header(path)
-            numeric = [c for c in header if c not in NON_NUMERIC]
-            self.tables[name] = read_table(path, required, numeric)
+            path = self.paths[name]
+            numeric = [c for c in _header(path) if c not in NON_NUMERIC]
+            rows = read_table(path, TABLES[name], numeric)
+            self.tables[name] = [r for r in rows if r.get("status", "ok") == "ok"]
         return self.tables[name]
 
     def curve(self, name, column, series=SIMULATED, window=(-math.inf, math.inf), where=None):
@@ -164,8 +159,8 @@ def change_z(fit):
 
 # ---------------------------------------------------------------- claims
 
-def transition(data, cid, group, table, column, label, claimed, window, original, sign=0):
-    curve = data.curve(table, column, window=window)
+def transition(data, cid, group, column, label, claimed, window, original, sign=0):
+    curve = data.curve("points", column, window=window)
     fit = st.breakpoint(curve, MIN_SIDE, REACH)
     verdict = verdict_location(fit, claimed, sign)
     method = f"two-line fit of {label}, $\\rho\\in[{window[0]:.2f},{min(window[1], 0.74):.2f}]$"
@@ -193,11 +188,11 @@ def transition(data, cid, group, table, column, label, claimed, window, original
 
 
 def claim_k_poisson(data):
-    rows = [r for r in data.rows("k") if r["series"] == "poisson" and r["k_moment"] is not None]
+    rows = [r for r in data.rows("points") if r["series"] == "poisson" and r["k_moment"] is not None]
     method = "moment $k$ of Poisson points against Gilbert's value"
     if not rows:
         return Result("k_poisson", "voronoi", None, "$5.586$", NOT, "no Poisson rows", method,
-                      "the k table has no series=poisson row")
+                      "points.tsv has no series=poisson row")
     vals = [(r["k_moment"], r["k_moment_se"]) for r in rows]
     if len(vals) == 1:
         k, se = vals[0]
@@ -215,7 +210,7 @@ def claim_k_poisson(data):
 
 
 def claim_k_linear(data):
-    curve = data.curve("k", "k_moment", series=("poisson", "ls_arrested"), window=(0.0, 0.555))
+    curve = data.curve("points", "k_moment", series=("poisson", "ls_arrested"), window=(0.0, 0.555))
     line = st.weighted_line(curve)
     method = "weighted line of $k$ for Poisson points and arrested LS packings, $\\rho\\le0.555$"
     if line is None:
@@ -233,7 +228,7 @@ def claim_k_linear(data):
 
 
 def claim_k_jammed_range(data):
-    rows = [r for r in data.rows("k") if r["series"] == "ls_jammed" and r["k_moment"] is not None]
+    rows = [r for r in data.rows("points") if r["series"] == "ls_jammed" and r["k_moment"] is not None]
     method = f"share of jammed LS points with $k$ within $2\\sigma$ of $[{JAMMED_K[0]:g},{JAMMED_K[1]:g}]$"
     if not rows:
         return Result("k_jammed_range", "voronoi", None, "$11$--$15$", NOT, "no jammed packings", method,
@@ -253,7 +248,7 @@ def claim_k_jammed_range(data):
 
 
 def claim_chi_trend(data):
-    curve = data.curve("chi", "chi", window=(0.1, 0.75))
+    curve = data.curve("points", "chi_moment", window=(0.1, 0.75))
     line = st.weighted_line(curve)
     method = "weighted line of $\\chi$ (all simulated series), $\\rho\\ge0.1$"
     if line is None:
@@ -267,7 +262,7 @@ def claim_chi_trend(data):
 
 
 def claim_kauzmann(data):
-    curve = data.curve("chi", "chi", series=("ls_jammed", "jt"), window=(DENSE_FROM, 0.75))
+    curve = data.curve("points", "chi_moment", series=("ls_jammed", "jt"), window=(DENSE_FROM, 0.75))
     method = (f"zero of a weighted line through $\\chi$ of jammed LS and JT packings, $\\rho\\ge{DENSE_FROM:.2f}$"
               " (a $\\Lambda$-free bound)")
     original = "$\\approx0.66$"
@@ -301,20 +296,20 @@ def _largest_n(rows):
 
 
 def claim_collapse(data):
-    rows = [r for r in data.rows("global_sigma") if r["sigma_n_over_sqrt_n"] is not None]
+    rows = [r for r in data.rows("global") if r["sigma_over_sqrt_n"] is not None]
     method = f"$\\chi^2$ test across $N$ at each growth rate, pass at $p\\ge{COLLAPSE_P:g}$"
     by_rate = {}
     for r in rows:
-        by_rate.setdefault(r["growth_rate"], []).append(r)
+        by_rate.setdefault(r["rate"], []).append(r)
     tested = passed = 0
     worst = 0.0
     for rate, group in sorted(by_rate.items()):
-        c = st.consistency([(r["sigma_n_over_sqrt_n"], r["sigma_n_over_sqrt_n_se"]) for r in group])
+        c = st.consistency([(r["sigma_over_sqrt_n"], r["sigma_over_sqrt_n_se"]) for r in group])
         if c is None:
             continue
         tested += 1
         passed += c[3] >= COLLAPSE_P
-        worst = max(worst, max(abs(r["sigma_n_over_sqrt_n"] / c[0] - 1) for r in group))
+        worst = max(worst, max(abs(r["sigma_over_sqrt_n"] / c[0] - 1) for r in group))
     ns = sorted({int(r["n"]) for r in rows})
     original = "collapse, $N=200$--$10^4$"
     if tested == 0:
@@ -331,19 +326,19 @@ def claim_collapse(data):
 
 def _global_vs_local(data):
     """Largest-N global compactivity against the local one interpolated at the same rho: (rho, ln ratio, se)."""
-    n, rows = _largest_n(data.rows("global_k"))
-    local = data.curve("chi", "chi", series=("ls_jammed",))
+    n, rows = _largest_n(data.rows("global"))
+    local = data.curve("points", "chi_moment", series=("ls_jammed",))
     pts = []
     for r in rows:
-        if r["chi_global"] is None or r["chi_global"] <= 0:
+        if r["chi_glob"] is None or r["chi_glob"] <= 0:
             continue
         at = st.interpolate(local, r["rho"])
         if at is None or at[0] <= 0:
             continue
         se = None
-        if r["chi_global_se"] is not None and at[1] is not None:
-            se = math.hypot(r["chi_global_se"] / r["chi_global"], at[1] / at[0])
-        pts.append((r["rho"], math.log(r["chi_global"] / at[0]), se))
+        if r["chi_glob_se"] is not None and at[1] is not None:
+            se = math.hypot(r["chi_glob_se"] / r["chi_glob"], at[1] / at[0])
+        pts.append((r["rho"], math.log(r["chi_glob"] / at[0]), se))
     return n, st.Curve(pts)
 
 
@@ -396,8 +391,9 @@ def claim_chi_coincide(data):
 
 
 def claim_kglob_peak(data):
-    n, rows = _largest_n(data.rows("global_k"))
-    curve = st.Curve([(r["rho"], r["k_global"], r["k_global_se"]) for r in rows if r["k_global"] is not None])
+    n, rows = _largest_n(data.rows("global"))
+    curve = st.Curve([(r["rho"], r["k_glob_per_grain"], r["k_glob_per_grain_se"]) for r in rows
+                      if r["k_glob_per_grain"] is not None])
     method = f"maximum of the global $k$ against $\\rho$, $N={tex.scientific(n)}$"
     original = "peak at $\\approx0.645$"
     if len(curve) < 3:
@@ -449,10 +445,10 @@ def claim_cutoffs(data):
                    "max": tex.number(cutoffs[-1], 2)})
 
 
-def claim_experiments(data, cid, table, columns, label):
+def claim_experiments(data, cid, columns, label):
     """Each experimental sample against the jammed LS curve interpolated at its rho, for every listed column."""
-    exp = [r for r in data.rows(table) if r["series"] == "experimental"]
-    samples = sorted({r.get("sample", "experimental") for r in exp})
+    exp = [r for r in data.rows("points") if r["series"] == "experiment"]
+    samples = sorted({r["label"] for r in exp})
     method = f"{label} of each experiment against the jammed LS curve at its $\\rho$, $|z|\\le{EXPERIMENT_Z:g}$"
     original = "experiments on the simulated curve"
     checks = agree = 0
@@ -461,7 +457,7 @@ def claim_experiments(data, cid, table, columns, label):
         for col in columns:
             if r[col] is None:
                 continue
-            at = st.interpolate(data.curve(table, col, series=("ls_jammed",)), r["rho"])
+            at = st.interpolate(data.curve("points", col, series=("ls_jammed",)), r["rho"])
             if at is None:
                 continue
             var = (r.get(col + "_se") or 0) ** 2 + (at[1] or 0) ** 2 + (at[2] * (r["rho_se"] or 0)) ** 2
@@ -515,25 +511,25 @@ ORIG_RLP, ORIG_RCP = "$\\approx0.555$", "$\\approx0.645$"
 def evaluate(data):
     t = transition
     out = {
-        "p2_rlp": t(data, "p2_rlp", "geometry", "pq", "p2", "$p(2)$", RLP_P2P4, WINDOW_RLP, "$0.55$--$0.56$"),
-        "p4_rlp": t(data, "p4_rlp", "geometry", "pq", "p4", "$p(4)$", RLP_P2P4, WINDOW_RLP, "$0.55$--$0.56$"),
-        "p3_rcp": t(data, "p3_rcp", "geometry", "pq", "p3", "$p(3)$", RCP, WINDOW_RCP, ORIG_RCP),
-        "p5_rcp": t(data, "p5_rcp", "geometry", "pq", "p5", "$p(5)$", RCP, WINDOW_RCP, ORIG_RCP),
-        "delta_rlp": t(data, "delta_rlp", "geometry", "delta", "delta", "$\\Delta$", RLP, WINDOW_RLP, ORIG_RLP),
-        "delta_rcp": t(data, "delta_rcp", "geometry", "delta", "delta", "$\\Delta$", RCP, WINDOW_RCP, ORIG_RCP),
+        "p2_rlp": t(data, "p2_rlp", "geometry", "p2", "$p(2)$", RLP_P2P4, WINDOW_RLP, "$0.55$--$0.56$"),
+        "p4_rlp": t(data, "p4_rlp", "geometry", "p4", "$p(4)$", RLP_P2P4, WINDOW_RLP, "$0.55$--$0.56$"),
+        "p3_rcp": t(data, "p3_rcp", "geometry", "p3", "$p(3)$", RCP, WINDOW_RCP, ORIG_RCP),
+        "p5_rcp": t(data, "p5_rcp", "geometry", "p5", "$p(5)$", RCP, WINDOW_RCP, ORIG_RCP),
+        "delta_rlp": t(data, "delta_rlp", "geometry", "delta", "$\\Delta$", RLP, WINDOW_RLP, ORIG_RLP),
+        "delta_rcp": t(data, "delta_rcp", "geometry", "delta", "$\\Delta$", RCP, WINDOW_RCP, ORIG_RCP),
         "cutoffs": claim_cutoffs(data),
-        "exp_pq": claim_experiments(data, "exp_pq", "pq", ("p2", "p3", "p4", "p5"), "$p(2)$--$p(5)$"),
-        "sigma_rlp": t(data, "sigma_rlp", "voronoi", "sigma", "sigma_v", "$\\sigma_v$", RLP, WINDOW_RLP, ORIG_RLP),
-        "sigma_rcp": t(data, "sigma_rcp", "voronoi", "sigma", "sigma_v", "$\\sigma_v$", RCP, WINDOW_RCP, ORIG_RCP),
+        "exp_pq": claim_experiments(data, "exp_pq", ("p2", "p3", "p4", "p5"), "$p(2)$--$p(5)$"),
+        "sigma_rlp": t(data, "sigma_rlp", "voronoi", "sigma_v", "$\\sigma_v$", RLP, WINDOW_RLP, ORIG_RLP),
+        "sigma_rcp": t(data, "sigma_rcp", "voronoi", "sigma_v", "$\\sigma_v$", RCP, WINDOW_RCP, ORIG_RCP),
         "k_poisson": claim_k_poisson(data),
         "k_linear": claim_k_linear(data),
-        "k_rlp": t(data, "k_rlp", "voronoi", "k", "k_moment", "$k$", RLP, WINDOW_RLP, ORIG_RLP, sign=-1),
+        "k_rlp": t(data, "k_rlp", "voronoi", "k_moment", "$k$", RLP, WINDOW_RLP, ORIG_RLP, sign=-1),
         "k_jammed_range": claim_k_jammed_range(data),
-        "k_rcp": t(data, "k_rcp", "voronoi", "k", "k_moment", "$k$", RCP, WINDOW_RCP, ORIG_RCP, sign=-1),
-        "exp_k": claim_experiments(data, "exp_k", "k", ("k_moment",), "$k$"),
+        "k_rcp": t(data, "k_rcp", "voronoi", "k_moment", "$k$", RCP, WINDOW_RCP, ORIG_RCP, sign=-1),
+        "exp_k": claim_experiments(data, "exp_k", ("k_moment",), "$k$"),
         "chi_trend": claim_chi_trend(data),
-        "chi_rlp": t(data, "chi_rlp", "compactivity", "chi", "chi", "$\\chi$", RLP, WINDOW_RLP, ORIG_RLP),
-        "chi_rcp": t(data, "chi_rcp", "compactivity", "chi", "chi", "$\\chi$", RCP, WINDOW_RCP, ORIG_RCP),
+        "chi_rlp": t(data, "chi_rlp", "compactivity", "chi_moment", "$\\chi$", RLP, WINDOW_RLP, ORIG_RLP),
+        "chi_rcp": t(data, "chi_rcp", "compactivity", "chi_moment", "$\\chi$", RCP, WINDOW_RCP, ORIG_RCP),
         "kauzmann": claim_kauzmann(data),
         "collapse": claim_collapse(data),
         "sigma1_differs": claim_sigma1_differs(data),
@@ -598,16 +594,18 @@ def write_macros(results, path):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--tables", required=True, help="directory with the figure tables (results/tables)")
-    ap.add_argument("--out-dir", required=True, help="where claims.tsv, claims-table.tex, claims-macros.tex go")
+    ap.add_argument("--points", required=True, help="results/tables/points.tsv (every static point)")
+    ap.add_argument("--global", dest="global_", required=True, help="results/tables/global.tsv")
+    ap.add_argument("--cutoffs", required=True, help="figures/fig_cutoffs.tsv (p(q) and Delta at every cutoff)")
+    ap.add_argument("--out-dir", required=True, help="where claims.tsv, table.tex and macros.tex go")
     a = ap.parse_args()
     try:
-        results = evaluate(Data(a.tables))
+        results = evaluate(Data({"points": a.points, "global": a.global_, "cutoffs": a.cutoffs}))
     except TableError as e:
         die(str(e))
     write_tsv(results, os.path.join(a.out_dir, "claims.tsv"))
-    write_table(results, os.path.join(a.out_dir, "claims-table.tex"))
-    write_macros(results, os.path.join(a.out_dir, "claims-macros.tex"))
+    write_table(results, os.path.join(a.out_dir, "table.tex"))
+    write_macros(results, os.path.join(a.out_dir, "macros.tex"))
 
 
 if __name__ == "__main__":
