@@ -14,7 +14,11 @@ cp -r "$root/tests/paper/fixtures/results" "$root/tests/paper/fixtures/figures" 
 /usr/bin/python3 "$root/workflow/scripts/paper_claims.py" --points "$tree/results/tables/points.tsv" \
   --global "$tree/results/tables/global.tsv" --cutoffs "$tree/figures/fig_cutoffs.tsv" \
   --out-dir "$tree/results/paper/claims"
+# The tables as workflow/rules/paper.smk (PAPER_TABLES) prints them.
 /usr/bin/python3 "$root/workflow/scripts/paper_table.py" "$tree/results/tables/stability.tsv" \
   "$tree/results/paper/stability-table.tex" --label tab:stability --caption-macro stabilitycaption
+/usr/bin/python3 "$root/workflow/scripts/paper_table.py" "$tree/results/tables/precision.tsv" \
+  "$tree/results/paper/precision-table.tex" --label tab:precision --caption-macro precisioncaption \
+  --columns figure,quantity,relative,target,worst,worst_point,replicates,replicates_needed,met --digits 3
 "$root/tests/paper/fixture_figures.sh" "$tree"
 make -s -C "$tree/paper"

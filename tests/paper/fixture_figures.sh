@@ -9,7 +9,7 @@ mkdir -p "$tree/figures"
   gnuplot <<GP
 set terminal pdfcairo size 12cm,8cm font "Helvetica,10"
 set output "$tree/figures/$id.pdf"
-set title "SYNTHETIC FIXTURE ($id): not a result"
+set title "SYNTHETIC FIXTURE ($id): not a result" noenhanced
 set xlabel "rho"
 unset key
 plot [0:0.74] x*(0.74-x) with lines

@@ -144,6 +144,12 @@ def main():
              outcome="FAILS", remedy="not used"),
     ])
     os.makedirs(os.path.join(out, "results/paper"), exist_ok=True)
+    write(os.path.join(out, "results/tables/precision.tsv"),
+          ["figure", "quantity", "relative", "target", "points", "worst", "worst_point", "median", "replicates",
+           "replicates_needed", "met", "no_error_bar", "experimental_worst"], [
+        dict(figure="fig4_k", quantity="k_moment", relative=1, target=0.03, points=33, worst=0.0123456789012345,
+             worst_point="ls_jammed:G3", median=0.01, replicates=3, replicates_needed=1, met=1, no_error_bar="-",
+             experimental_worst=None)])
     write_numbers(os.path.join(out, "results/paper/numbers.tex"))
     write_provenance(os.path.join(out, "results/paper/provenance.tex"))
 

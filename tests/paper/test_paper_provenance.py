@@ -97,6 +97,19 @@ class Table(unittest.TestCase):
             text = open(out).read()
             self.assertIn("voro++ 0.4.6 & 32 of 4000 cells\\_wrong (0.8\\%) \\\\\n", text)
             self.assertIn("\\caption{\\xcaption}\\label{tab:x}", text)
+            # Chosen columns, numbers at 3 significant digits, integers and text kept, NaN as n/a.
+            write(src, "figure\tworst\treplicates\textra\nfig4_k\t0.0123456789012345\t40\tx\nfig7\tNaN\t3\ty\n")
+            subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_table.py"), src, out, "--label", "t",
+                            "--caption-macro", "x", "--columns", "figure,worst,replicates", "--digits", "3"],
+                           check=True)
+            text = open(out).read()
+            self.assertIn("fig4\\_k & 0.0123 & 40 \\\\\n", text)
+            self.assertIn("fig7 & n/a & 3 \\\\\n", text)
+            self.assertNotIn("extra", text)
+            r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_table.py"), src, out, "--label", "t",
+                                "--caption-macro", "x", "--columns", "figure,absent"], capture_output=True, text=True)
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("absent", r.stderr)
             write(src, "method\tmeasured\n")
             r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_table.py"), src, out, "--label", "t",
                                 "--caption-macro", "x"], capture_output=True, text=True)

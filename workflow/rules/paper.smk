@@ -1,25 +1,10 @@
 # Stage 6: the paper (issue 6; paper/README.md). From the workflow's tables: the claims table with a verdict on
-# each claim of the original (paper_claims.py: estimators and verdict rules), the stability table as LaTeX, and
-# what made each figure (paper_provenance.py: profile, sizes, seeds, CPU time). `rule paper` is everything
-# paper/paper.tex reads; `make paper` runs it and then latexmk (paper/Makefile). The figures the paper shows are
-# the \gpfigure{...} of its sources, and they must be exactly the workflow's FIGURES.
-import re as _re
+# each claim of the original (paper_claims.py: estimators and verdict rules), the workflow's tables the paper
+# prints (paper_table.py), and what made each figure (paper_provenance.py: profile, sizes, seeds, CPU time).
+# `rule paper` is everything paper/paper.tex reads; `make paper` runs it and then latexmk (paper/Makefile).
 
 
-def _paper_figures():
-    ids = []
-    for tex in sorted(Path("paper").glob("*.tex")) + sorted(Path("paper", "sections").glob("*.tex")):
-        text = _re.sub(r"(?<!\\)%.*", "", tex.read_text(encoding="utf-8"))
-        ids += _re.findall(r"\\gpfigure\{([^}]+)\}", text)
-    return ids
-
-
-PAPER_FIGURES = _paper_figures()
-if sorted(PAPER_FIGURES) != sorted(FIGURES):
-    sys.exit("granpack workflow: the paper shows figures " + " ".join(sorted(PAPER_FIGURES))
-             + " but the workflow makes " + " ".join(sorted(FIGURES)))
-PAPER_CLAIMS = ["results/paper/claims/claims.tsv", "results/paper/claims/table.tex",
-                "results/paper/claims/macros.tex"]
+include: "paper_common.smk"
 
 
 rule paper:
@@ -29,7 +14,7 @@ rule paper:
         PAPER_CLAIMS,
         "results/paper/numbers.tex",
         "results/paper/provenance.tex",
-        "results/paper/stability-table.tex",
+        [f"results/paper/{t}-table.tex" for t in PAPER_TABLES],
 
 
 rule paper_claims:
@@ -55,80 +40,28 @@ rule paper_claims:
         " && workflow/scripts/sums.sh seal {output.sidecar} {params.sealed}) 2> {log}"
 
 
-rule paper_stability_table:
-    """The stability table as the paper prints it (every row and column, escaped)."""
+rule paper_table:
+    """A workflow table as the paper prints it (results/tables/<name>.tsv -> results/paper/<name>-table.tex)."""
     input:
-        table="results/tables/stability.tsv",
-        sums=sums("tables", "stability"),
+        table="results/tables/{name}.tsv",
+        sums=sums("tables", "{name}"),
     output:
-        tex="results/paper/stability-table.tex",
-        sidecar=sums("paper", "stability-table"),
+        tex="results/paper/{name}-table.tex",
+        sidecar=sums("paper", "{name}-table"),
     log:
-        "results/logs/paper_stability_table.log",
+        "results/logs/paper_table/{name}.log",
+    wildcard_constraints:
+        name="|".join(PAPER_TABLES),
     params:
         python=PYTHON,
+        label=lambda w: PAPER_TABLES[w.name]["label"],
+        caption=lambda w: PAPER_TABLES[w.name]["caption"],
+        options=lambda w: PAPER_TABLES[w.name]["options"],
     shell:
         "(workflow/scripts/sums.sh check {input.sums}"
         " && {params.python} workflow/scripts/paper_table.py {input.table} {output.tex}"
-        " --label tab:stability --caption-macro stabilitycaption"
+        " --label {params.label} --caption-macro {params.caption} {params.options}"
         " && workflow/scripts/sums.sh seal {output.sidecar} {output.tex}) 2> {log}"
-
-
-def _records(stems, analyses=()):
-    """The GNU time records of the jobs that made these packings and ran these analyses on them."""
-    return [f"results/timing/rusage/{s}.tsv" for s in stems] + [
-        f"results/timing/rusage/{a}/{s}.tsv" for a in analyses for s in stems]
-
-
-def _provenance_spec():
-    """What paper_provenance.py needs: per figure its packings and timing records; the run's lists."""
-    static, with_cna = all_static_stems(), cna_stems()
-    jammed = [s for p in static_points() if p["series"] == "ls_jammed" for s in p["stems"]]
-    labels = [EXPERIMENTS[n]["label"] for n in PRESENT]
-    dist = distribution_stems()
-    dist_stems = [d["stem"] for d in dist]
-    speed = sorted({s for x in speed_sets() for s in x["stems"]})
-    glob = all_global_stems()
-    stab = stability_ls_stems() + stability_jt_stems()
-
-    def fig(stems, records, experiments=(), seeds=None):
-        f = dict(stems=sorted(set(stems)), records=sorted(set(records)), experiments=list(experiments))
-        if seeds:
-            f["seeds"] = seeds
-        return f
-
-    figures = {
-        "fig1_pq": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
-        "fig2_delta": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
-        "fig3_sigma": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
-        "fig4_k": fig(static, _records(static, ("voronoi",)), labels),
-        "fig5_chi": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
-        "fig_entropy": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
-        "fig_cutoffs": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
-        "fig6_sigmaN": fig(glob + jammed, _records(glob) + _records(jammed, ("voronoi",))),
-        "fig7_global": fig(glob + jammed, _records(glob) + _records(jammed, ("voronoi",))),
-        "fig_volumes": fig(dist_stems, _records(dist_stems, ("voronoi",)),
-                           [EXPERIMENTS[d["point"]]["label"] for d in dist if d["series"] == "experiment"]),
-        "fig_speed": fig(speed, _records(speed) + _records(speed_analysed_stems(), ("voronoi",))),
-        "fig_stability": fig(stab + fcc_stems(),
-                             [f"results/timing/rusage/stability/{s}.tsv" for s in stab]
-                             + [f"results/timing/rusage/voronoi/{s}.tsv" for s in fcc_stems()],
-                             seeds=f"LS and JT from base seed {config['seed']} and each run's name; lattice jitter"
-                                   f" seed {ST['fcc']['seed']}"),
-    }
-    unknown = set(FIGURES) - set(figures)
-    if unknown:
-        sys.exit("granpack workflow: paper.smk does not know what makes figure(s) " + " ".join(sorted(unknown)))
-    a = S["ls_arrested"]
-    lists = {"static/jammed_rates": sorted(S["ls_jammed"]["rates"], reverse=True),
-             "static/arrested_fractions": sorted(a["fractions"]), "static/arrested_rate": [a["rate"]],
-             "static/jt_contractions": sorted(S["jt"]["contractions"], reverse=True),
-             "global/sizes": sorted(GL["sizes"]), "global/rates": sorted(GL["rates"], reverse=True),
-             "cna/sweep": sorted(config["cna"]["sweep"]), "finney/margin": [config["voronoi"]["margin"]]}
-    return dict(profile=PROFILE, seed=config["seed"], lists=lists, values={}, figures=figures)
-
-
-PAPER_PROVENANCE = _provenance_spec()
 
 
 rule paper_provenance:

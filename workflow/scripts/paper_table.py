@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """A workflow table (TSV with a header line, `#` comments) as a LaTeX longtable, for the paper.
 
-    paper_table.py TABLE.tsv OUT.tex --label tab:NAME --caption-macro NAME
+    paper_table.py TABLE.tsv OUT.tex --label tab:NAME --caption-macro NAME [--columns A,B,...] [--digits N]
 
-Every column and row is kept and every cell escaped: the paper shows the workflow's table as it is, never an
-edited copy. Columns share the line width equally and wrap; the header repeats on every page. The caption is
-the paper's prose, so it is a macro the paper defines (\\NAME), not text of this script. A table without rows is
-an error, since the paper would otherwise print an empty table as if it were a result.
+Every row is kept and every cell escaped: the paper shows the workflow's table as it is, never an edited copy.
+`--columns` picks columns (all by default, in the table's order otherwise the given one), `--digits` shows
+non-integer numbers at N significant digits (the tables store 17, which nobody reads); NaN shows as n/a.
+Columns share the line width equally and wrap; the header repeats on every page. The caption is the paper's
+prose, so it is a macro the paper defines (\\NAME), not text of this script. A table without rows, or a column
+it lacks, is an error: the paper would otherwise print an empty or partial table as if it were a result.
 """
 import argparse
 import os
@@ -17,7 +19,22 @@ import paper_latex as tex  # noqa: E402
 from paper_tsv import TableError, die, read_table  # noqa: E402
 
 
-def render(rows, header, label, caption_macro):
+def cell(text, digits):
+    """A cell for LaTeX: numbers rounded to `digits` significant digits (integers kept), text escaped."""
+    if digits is not None:
+        t = text.strip()
+        if t.lower() == "nan":
+            return "n/a"
+        try:
+            value = float(t)
+        except ValueError:
+            return tex.escape(text)
+        if not t.lstrip("+-").isdigit():
+            return tex.escape(f"{value:.{digits}g}")
+    return tex.escape(text)
+
+
+def render(rows, header, label, caption_macro, digits=None):
     n = len(header)
     width = f"\\dimexpr(\\linewidth-{2 * n}\\tabcolsep)/{n}\\relax"
     spec = "@{}" + "".join(f">{{\\raggedright\\arraybackslash}}p{{{width}}}" for _ in header) + "@{}"
@@ -28,7 +45,7 @@ def render(rows, header, label, caption_macro):
              "\\toprule\n", head, "\\midrule\n", "\\endfirsthead\n",
              "\\toprule\n", head, "\\midrule\n", "\\endhead\n", "\\bottomrule\n", "\\endfoot\n"]
     for r in rows:
-        lines.append(" & ".join(tex.escape(r[h]) for h in header) + " \\\\\n")
+        lines.append(" & ".join(cell(r[h], digits) for h in header) + " \\\\\n")
     lines.append("\\end{longtable}\n")
     return "".join(lines)
 
@@ -39,16 +56,20 @@ def main():
     ap.add_argument("out")
     ap.add_argument("--label", required=True)
     ap.add_argument("--caption-macro", required=True)
+    ap.add_argument("--columns", help="comma-separated columns to show (default: all)")
+    ap.add_argument("--digits", type=int, help="significant digits of non-integer numbers")
     a = ap.parse_args()
     if not a.caption_macro.isalpha():
         die(f"caption macro {a.caption_macro!r}: letters only")
+    columns = a.columns.split(",") if a.columns else ()
     try:
-        rows = read_table(a.table)
+        rows = read_table(a.table, columns)
     except TableError as e:
         die(str(e))
     if not rows:
         die(f"{a.table}: no rows")
-    tex.write_atomic(a.out, render(rows, list(rows[0].keys()), a.label, a.caption_macro))
+    header = list(columns) or list(rows[0].keys())
+    tex.write_atomic(a.out, render(rows, header, a.label, a.caption_macro, a.digits))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,86 @@
+# What the paper's rules (paper.smk) need to know: the figures the paper shows (the \gpfigure{...} of its
+# sources, which must be exactly the workflow's FIGURES), the claims and tables it prints, and, for each figure,
+# the packings and timing records behind it (paper_provenance.py). Functions and constants only: the rules are
+# in paper.smk, which includes this file.
+import re as _re
+
+
+def _paper_figures():
+    ids = []
+    for tex in sorted(Path("paper").glob("*.tex")) + sorted(Path("paper", "sections").glob("*.tex")):
+        text = _re.sub(r"(?<!\\)%.*", "", tex.read_text(encoding="utf-8"))
+        ids += _re.findall(r"\\gpfigure\{([^}]+)\}", text)
+    return ids
+
+
+PAPER_FIGURES = _paper_figures()
+if sorted(PAPER_FIGURES) != sorted(FIGURES):
+    sys.exit("granpack workflow: the paper shows figures " + " ".join(sorted(PAPER_FIGURES))
+             + " but the workflow makes " + " ".join(sorted(FIGURES)))
+PAPER_CLAIMS = ["results/paper/claims/claims.tsv", "results/paper/claims/table.tex",
+                "results/paper/claims/macros.tex"]
+# The workflow's tables the paper prints whole (paper_table.py: every row, escaped; columns and digits chosen
+# only for width). Caption macros are defined in the paper's sources.
+PAPER_TABLES = {
+    "stability": dict(label="tab:stability", caption="stabilitycaption", options=""),
+    "precision": dict(label="tab:precision", caption="precisioncaption",
+                      options="--columns figure,quantity,relative,target,worst,worst_point,replicates,"
+                              "replicates_needed,met --digits 3"),
+}
+
+
+def _records(stems, analyses=()):
+    """The GNU time records of the jobs that made these packings and ran these analyses on them."""
+    return [f"results/timing/rusage/{s}.tsv" for s in stems] + [
+        f"results/timing/rusage/{a}/{s}.tsv" for a in analyses for s in stems]
+
+
+def _provenance_spec():
+    """What paper_provenance.py needs: per figure its packings and timing records; the run's lists."""
+    static, with_cna = all_static_stems(), cna_stems()
+    jammed = [s for p in static_points() if p["series"] == "ls_jammed" for s in p["stems"]]
+    labels = [EXPERIMENTS[n]["label"] for n in PRESENT]
+    dist = distribution_stems()
+    dist_stems = [d["stem"] for d in dist]
+    speed = sorted({s for x in speed_sets() for s in x["stems"]})
+    glob = all_global_stems()
+    stab = stability_ls_stems() + stability_jt_stems()
+
+    def fig(stems, records, experiments=(), seeds=None):
+        f = dict(stems=sorted(set(stems)), records=sorted(set(records)), experiments=list(experiments))
+        if seeds:
+            f["seeds"] = seeds
+        return f
+
+    figures = {
+        "fig1_pq": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
+        "fig2_delta": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
+        "fig3_sigma": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
+        "fig4_k": fig(static, _records(static, ("voronoi",)), labels),
+        "fig5_chi": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
+        "fig_entropy": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
+        "fig_cutoffs": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
+        "fig6_sigmaN": fig(glob + jammed, _records(glob) + _records(jammed, ("voronoi",))),
+        "fig7_global": fig(glob + jammed, _records(glob) + _records(jammed, ("voronoi",))),
+        "fig_volumes": fig(dist_stems, _records(dist_stems, ("voronoi",)),
+                           [EXPERIMENTS[d["point"]]["label"] for d in dist if d["series"] == "experiment"]),
+        "fig_speed": fig(speed, _records(speed) + _records(speed_analysed_stems(), ("voronoi",))),
+        "fig_stability": fig(stab + fcc_stems(),
+                             [f"results/timing/rusage/stability/{s}.tsv" for s in stab]
+                             + [f"results/timing/rusage/voronoi/{s}.tsv" for s in fcc_stems()],
+                             seeds=f"LS and JT from base seed {config['seed']} and each run's name; lattice jitter"
+                                   f" seed {ST['fcc']['seed']}"),
+    }
+    unknown = set(FIGURES) - set(figures)
+    if unknown:
+        sys.exit("granpack workflow: paper.smk does not know what makes figure(s) " + " ".join(sorted(unknown)))
+    a = S["ls_arrested"]
+    lists = {"static/jammed_rates": sorted(S["ls_jammed"]["rates"], reverse=True),
+             "static/arrested_fractions": sorted(a["fractions"]), "static/arrested_rate": [a["rate"]],
+             "static/jt_contractions": sorted(S["jt"]["contractions"], reverse=True),
+             "global/sizes": sorted(GL["sizes"]), "global/rates": sorted(GL["rates"], reverse=True),
+             "cna/sweep": sorted(config["cna"]["sweep"]), "finney/margin": [config["voronoi"]["margin"]]}
+    return dict(profile=PROFILE, seed=config["seed"], lists=lists, values={}, figures=figures)
+
+
+PAPER_PROVENANCE = _provenance_spec()
