@@ -18,14 +18,14 @@ build() {  # build NAME -> the tree that holds paper/paper.pdf
     "$root/tests/paper/build_fixture.sh" "$tree" >"$work/$1.log" 2>&1 || { cat "$work/$1.log" >&2; return 1; }
   else
     git clone -q "$root" "$tree"
-    # The workflow reads ../shared (experimental data) beside the repository, as on the project's machines.
-    [ -d "$root/../shared" ] && ln -s "$(cd "$root/../shared" && pwd)" "$work/shared"
     make -C "$tree" paper PROFILE=smoke >"$work/$1.log" 2>&1 || { tail -40 "$work/$1.log" >&2; return 1; }
   fi
   echo "$tree"
 }
 
 case "$mode" in --fixtures|clones) ;; *) echo "usage: $0 [--fixtures]" >&2; exit 2 ;; esac
+# The workflow reads ../shared (experimental data) beside the repository, as on the project's machines.
+if [ "$mode" = clones ] && [ -d "$root/../shared" ]; then ln -s "$(cd "$root/../shared" && pwd)" "$work/shared"; fi
 a=$(build a)
 b=$(build b)
 sum_a=$(sha256sum < "$a/paper/paper.pdf" | cut -d' ' -f1)
