@@ -32,7 +32,7 @@ def local_points():
     out = [("poisson", "0", 0.0)]
     out += [("ls_arrested", f"{0.10 + 0.05 * i:.2f}", round(0.10 + 0.05 * i, 3)) for i in range(10)]  # .10-.55
     out += [("ls_jammed", f"G{i}", round(0.560 + 0.0064 * i, 4)) for i in range(15)]                  # .560-.650
-    out += [("jt", f"C{i}", round(0.600 + 0.010 * i, 3)) for i in range(8)]                          # .600-.670
+    out += [("jt", f"C{i}", round(0.600 + 0.010 * i, 3)) for i in range(10)]                         # .600-.690
     out += [("experiment", "finney1970", 0.637)]
     return out
 
@@ -108,17 +108,17 @@ def main():
     cols = ["series", "point", "label", "replicates", "status"] + [c for q in QUANTITIES for c in (q, q + "_se")]
     write(os.path.join(out, "results/tables/points.tsv"), cols + ["se_method"], points)
 
-    # Global fluctuations: sigma_1 independent of N; chi_global = chi_local * exp(20 (rho - RCP)) crosses at RCP.
+    # Global fluctuations: sigma_1 independent of N; chi_global = chi_local * exp(60 (rho - RCP)) crosses at RCP.
     glob = []
     rates = ["500", "5", "0.5", "0.05", "0.02", "0.005", "0.002", "0.0005"]
-    rhos = [0.562, 0.575, 0.590, 0.612, 0.625, 0.638, 0.645, 0.650]
+    rhos = [0.562, 0.575, 0.590, 0.612, 0.625, 0.635, 0.6432, 0.6496]  # at jammed LS points (local chi)
     for n in (200, 1000, 10000):
         for rate, rho in zip(rates, rhos):
-            chi = model("chi_moment", rho) * math.exp(20.0 * (rho - RCP))
+            chi = model("chi_moment", rho) * math.exp(60.0 * (rho - RCP))
             sigma1 = math.sqrt(chi * (math.pi / 6 / rho - 0.693786))
             kpg = 0.5 + 10.0 * (rho - 0.56) if rho <= RCP else 0.5 + 10.0 * (RCP - 0.56) - 40 * (rho - RCP)
-            rel = 1 / math.sqrt(2 * (200 - 1))
-            glob.append(dict(series="global", label=f"N={n}", n=n, rate=rate, runs=200, rho=rho, rho_se=0.0005,
+            rel = 1 / math.sqrt(2 * (1000 - 1))
+            glob.append(dict(series="global", label=f"N={n}", n=n, rate=rate, runs=1000, rho=rho, rho_se=0.0005,
                              sigma_over_sqrt_n=noisy(sigma1, sigma1 * rel), sigma_over_sqrt_n_se=sigma1 * rel,
                              k_glob_per_grain=noisy(kpg, 2 * rel * kpg), k_glob_per_grain_se=2 * rel * kpg,
                              chi_glob=noisy(chi, 2 * rel * chi), chi_glob_se=2 * rel * chi))

@@ -184,11 +184,13 @@ class Fixtures(unittest.TestCase):
         self.assertEqual(wrong, {})
 
     def test_planted_locations(self):
-        # The fixture's changes sit between the points at 0.55 and 0.56 (RLP) and at 0.6432 and 0.6496 (RCP).
+        # The fixture's changes sit in the gap between the points at 0.55 and 0.56 (RLP), and at 0.645 among
+        # points 0.003 to 0.006 apart (0.640, 0.6432, 0.6496, 0.650): noise may pick a neighbouring gap, one
+        # spacing of the jammed series (0.0064) away.
         for cid in ("p2_rlp", "p4_rlp", "delta_rlp", "sigma_rlp", "k_rlp", "chi_rlp"):
             self.assertEqual(self.results[cid].numbers["location"], "0.555", cid)
-        for cid in ("p3_rcp", "delta_rcp", "k_rcp"):
-            self.assertEqual(self.results[cid].numbers["location"], "0.646", cid)
+        for cid in ("p3_rcp", "p5_rcp", "delta_rcp", "sigma_rcp", "k_rcp", "chi_rcp"):
+            self.assertLessEqual(abs(float(self.results[cid].numbers["location"]) - 0.645), 0.0064, cid)
 
     def test_no_change_is_never_reproduced(self):
         with tempfile.TemporaryDirectory() as d:
@@ -205,6 +207,22 @@ class Fixtures(unittest.TestCase):
         self.assertNotEqual(res["sigma_rlp"].verdict, pc.REPRODUCED)
         self.assertNotEqual(res["sigma_rcp"].verdict, pc.REPRODUCED)
         self.assertEqual(res["delta_rlp"].verdict, pc.REPRODUCED)  # the rest of the table is untouched
+
+    def test_no_points_beyond_a_transition_is_not_testable(self):
+        with tempfile.TemporaryDirectory() as d:
+            paths = copy_fixtures(d)
+            rows = read_table(FIXTURES["points"])
+            header = list(rows[0].keys())
+            with open(paths["points"], "w") as out:
+                out.write("\t".join(header) + "\n")
+                for r in rows:  # drop every packing above 0.672: only two remain above the RCP interval
+                    if r["status"] != "ok" or float(r["rho"]) <= 0.672:
+                        out.write("\t".join(r[h] for h in header) + "\n")
+            res = {r.id: r for r in pc.evaluate(pc.Data(paths))}
+        for cid in ("p3_rcp", "delta_rcp", "sigma_rcp", "k_rcp", "chi_rcp"):
+            self.assertEqual(res[cid].verdict, pc.NOT, cid)
+            self.assertIn("2 above the claimed interval", res[cid].reason, cid)
+        self.assertEqual(res["delta_rlp"].verdict, pc.REPRODUCED)
 
     def test_missing_column_is_an_error(self):
         with tempfile.TemporaryDirectory() as d:

@@ -161,13 +161,16 @@ def change_z(fit):
 
 def transition(data, cid, group, column, label, claimed, window, original, sign=0):
     curve = data.curve("points", column, window=window)
+    method = f"two-line fit of {label}, $\\rho\\in[{window[0]:.2f},{min(window[1], 0.74):.2f}]$"
+    # A change can only be located where the run has packings on both sides of the claimed interval.
+    below = sum(x < claimed[0] for x in curve.xs())
+    above = sum(x > claimed[1] for x in curve.xs())
+    if below < MIN_SIDE or above < MIN_SIDE:
+        return Result(cid, group, None, original, NOT, "not testable: too few points", method,
+                      f"{below} packings below and {above} above the claimed interval in the window; the test "
+                      f"needs {MIN_SIDE} on each side", {"points": len(curve)})
     fit = st.breakpoint(curve, MIN_SIDE, REACH)
     verdict = verdict_location(fit, claimed, sign)
-    method = f"two-line fit of {label}, $\\rho\\in[{window[0]:.2f},{min(window[1], 0.74):.2f}]$"
-    if fit is None:
-        return Result(cid, group, None, original, verdict, "too few points",
-                      method, f"{len(curve)} points in the window; a fit needs {2 * MIN_SIDE}",
-                      {"points": len(curve)})
     z, direction = change_z(fit)
     jump = st.largest_jump(curve)
     places = 3
