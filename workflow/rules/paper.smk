@@ -1,3 +1,85 @@
+# Stage 6: the paper (issue 6; paper/README.md). From the workflow's tables: the claims table with a verdict on
+# each claim of the original (paper_claims.py: estimators and verdict rules), the workflow's tables the paper
+# prints (paper_table.py), and what made each figure (paper_provenance.py: profile, sizes, seeds, CPU time).
+# `rule paper` is everything paper/paper.tex reads; `make paper` runs it and then latexmk (paper/Makefile).
+
+
+include: "paper_common.smk"
+
+
+rule paper:
+    """Everything paper/paper.tex reads (make -C paper then builds paper/paper.pdf)."""
+    input:
+        [f"figures/{f}.pdf" for f in PAPER_FIGURES],
+        PAPER_CLAIMS,
+        "results/paper/numbers.tex",
+        "results/paper/provenance.tex",
+        [f"results/paper/{t}-table.tex" for t in PAPER_TABLES],
+
+
+rule paper_claims:
+    """Each claim of the original against this run, with a verdict by the rules of paper_claims.py."""
+    input:
+        points="results/tables/points.tsv",
+        **{"global": "results/tables/global.tsv"},
+        cutoffs="figures/fig_cutoffs.tsv",
+        sums=[sums("tables", "points"), sums("tables", "global"), sums("figures", "fig_cutoffs")],
+    output:
+        PAPER_CLAIMS,
+        sidecar=sums("paper", "claims"),
+    log:
+        "results/logs/paper_claims.log",
+    params:
+        python=PYTHON,
+        out=lambda w, output: str(Path(output[0]).parent),
+        sealed=" ".join(PAPER_CLAIMS),
+    shell:
+        "(workflow/scripts/sums.sh check {input.sums}"
+        " && {params.python} workflow/scripts/paper_claims.py --points {input.points} --global {input.global}"
+        " --cutoffs {input.cutoffs} --out-dir {params.out}"
+        " && workflow/scripts/sums.sh seal {output.sidecar} {params.sealed}) 2> {log}"
+
+
+rule paper_table:
+    """A workflow table as the paper prints it (results/tables/<name>.tsv -> results/paper/<name>-table.tex)."""
+    input:
+        table="results/tables/{name}.tsv",
+        sums=sums("tables", "{name}"),
+    output:
+        tex="results/paper/{name}-table.tex",
+        sidecar=sums("paper", "{name}-table"),
+    log:
+        "results/logs/paper_table/{name}.log",
+    wildcard_constraints:
+        name="|".join(PAPER_TABLES),
+    params:
+        python=PYTHON,
+        label=lambda w: PAPER_TABLES[w.name]["label"],
+        caption=lambda w: PAPER_TABLES[w.name]["caption"],
+        options=lambda w: PAPER_TABLES[w.name]["options"],
+    shell:
+        "(workflow/scripts/sums.sh check {input.sums}"
+        " && {params.python} workflow/scripts/paper_table.py {input.table} {output.tex}"
+        " --label {params.label} --caption-macro {params.caption} {params.options}"
+        " && workflow/scripts/sums.sh seal {output.sidecar} {output.tex}) 2> {log}"
+
+
+rule paper_provenance:
+    """Profile, sizes, seeds and CPU time of each figure (timings: outside the manifest, like their records)."""
+    input:
+        records=sorted({r for f in PAPER_PROVENANCE["figures"].values() for r in f["records"]}),
+        packings="results/tables/packings.tsv",
+        sums=sums("tables", "packings"),
+    output:
+        tex="results/paper/provenance.tex",
+    log:
+        "results/logs/paper_provenance.log",
+    params:
+        spec=json.dumps(PAPER_PROVENANCE, sort_keys=True),
+    script:
+        "../scripts/paper_provenance.py"
+
+
 # Stage 5: the paper's numbers (issue 6 builds the paper from them): claims.tsv compares each claim of the
 # original paper with its reproduced value; numbers.tex holds one macro per number the paper quotes.
 
