@@ -2,8 +2,9 @@
 // of the measurement). Prints one TSV row: case n cutoffs seconds pairs pairs_per_second peak_mib, where
 // seconds is CPU time (user + sys) of the measured call and pairs is summed over the cutoffs.
 //
-//   bench_analyze_cna points poisson|fcc N OUT.h5         write the points as a packing (for the CLI runs)
-//   bench_analyze_cna run poisson|fcc N CUTOFFS METHOD    METHOD: engine | search | baseline
+//   bench_analyze_cna points poisson|fcc N OUT.h5       write test points as a packing
+//   bench_analyze_cna run CASE F.h5 CUTOFFS METHOD      METHOD: engine | search | baseline; F.h5 is read
+//                                                       before the clock starts
 //
 // poisson: uniform points at 1.15 grains per d^3 (packing fraction 0.602). fcc: FCC at packing fraction
 // 0.6 (nearest distance 1.073), each coordinate jittered uniformly by +-0.1, 12 neighbours within 1.255.
@@ -115,11 +116,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (mode != "run" || argc != 6) {
-    std::fprintf(stderr, "usage: bench_analyze_cna points KIND N OUT.h5 | run KIND N CUTOFFS engine|search|baseline\n");
+    std::fprintf(stderr,
+                 "usage: bench_analyze_cna points KIND N OUT.h5 | run CASE F.h5 CUTOFFS engine|search|baseline\n");
     return 2;
   }
-  const std::string kind = argv[2], method = argv[5];
-  const Packing p = points(kind, std::size_t(std::atoll(argv[3])));
+  const std::string label = argv[2], method = argv[5];
+  const Packing p = read_packing(argv[3]);
   const std::vector<double> cutoffs = parse_cutoffs(argv[4]);
   const double cmax = *std::max_element(cutoffs.begin(), cutoffs.end());
   std::int64_t pairs = 0;
@@ -143,7 +145,7 @@ int main(int argc, char** argv) {
       }
       pairs += r.cutoffs[l].pairs;
     }
-    std::printf("%s_%s\t%zu\t%zu\t%.4f\t%lld\t%.4g\t%.1f\n", method.c_str(), kind.c_str(), p.size(), cutoffs.size(),
+    std::printf("%s_%s\t%zu\t%zu\t%.4f\t%lld\t%.4g\t%.1f\n", method.c_str(), label.c_str(), p.size(), cutoffs.size(),
                 t1 - t0, static_cast<long long>(pairs), double(pairs) / (t1 - t0), peak_mib());
     return 0;
   } else {
@@ -151,7 +153,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double s = cpu_seconds() - t0;
-  std::printf("%s_%s\t%zu\t%zu\t%.4f\t%lld\t%.4g\t%.1f\n", method.c_str(), kind.c_str(), p.size(), cutoffs.size(), s,
+  std::printf("%s_%s\t%zu\t%zu\t%.4f\t%lld\t%.4g\t%.1f\n", method.c_str(), label.c_str(), p.size(), cutoffs.size(), s,
               static_cast<long long>(pairs), double(pairs) / s, peak_mib());
   return 0;
 }
