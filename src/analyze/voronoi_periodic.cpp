@@ -15,7 +15,9 @@
 //
 // Width: w = width_factor times the mean spacing (L^3/N)^(1/3). Ghosts cost a share of the triangulation
 // (~6 w / L of the points); a thin layer costs searches and fix-up insertions instead. Measured with
-// bench_analyze_voronoi (N = 1e5, CPU seconds): see kGhostWidthFactor in voronoi.hpp.
+// bench_analyze_voronoi (1e5 Poisson points, CPU seconds, loaded machine): factor 1.0: 1.06 s (23059 ghosts,
+// 9247 of them fix-ups), 1.25: 0.98 s, 1.5: 0.95 s (21948, 1074), 2.0: 1.17 s (28397, 45), 2.5: 1.14 s
+// (36267, 0); jittered FCC alike. Hence kGhostWidthFactor = 1.5.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -43,7 +45,8 @@ Point to_point(const Vec3& p) { return Point(p[0], p[1], p[2]); }
 // One triangulation attempt with a fixed layer width; certify() reports what the attempt lacks.
 class Attempt {
  public:
-  Attempt(const Points& x, double L, double w) : x_(x), n_(x.size()), ghosts_(x, L, w), spacing_(std::cbrt(L * L * L / double(n_))) {
+  Attempt(const Points& x, double L, double w)
+      : x_(x), n_(x.size()), ghosts_(x, L, w), spacing_(std::cbrt(L * L * L / double(n_))) {
     const auto& images = ghosts_.images();
     std::vector<std::pair<Point, std::uint32_t>> input;
     input.reserve(n_ + images.size());
@@ -100,7 +103,8 @@ class Attempt {
   }
 
   // Appends to `missing` the absent images inside the spheres of the numbered tetrahedra among `cells`
-  // (each image once, and only those not already inserted). False if a sphere is too large to search (reaches half the box).
+  // (each image once, and only those not already inserted). False if a sphere is too large to search
+  // (it reaches half the box).
   template <class Cells>
   bool find_missing(const Cells& cells, std::vector<PeriodicImage>& missing) {
     const double L = ghosts_.box(), w = ghosts_.width();
