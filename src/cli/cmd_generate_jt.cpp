@@ -50,9 +50,9 @@ int cmd_generate_jt(int argc, char** argv) {
   }
   if (!r.contracted)
     std::fprintf(stderr,
-                 "granpack generate jt: warning: all overlaps were removed at the initial fraction %s before "
-                 "contraction began: --initial-fraction is below what --contraction %s reaches; contracted = false\n",
-                 format_double(params.initial_fraction).c_str(), format_double(params.contraction).c_str());
+                 "granpack generate jt: warning: the overlaps were all removed at --initial-fraction %.6g, below "
+                 "what --contraction %.6g reaches: nothing was contracted (contracted = false)\n",
+                 params.initial_fraction, params.contraction);
   write_packing(out, r.packing);
   if (o.has("--json")) {
     Json j = Json::object();

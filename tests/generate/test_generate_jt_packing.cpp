@@ -6,6 +6,7 @@
 #include <limits>
 #include <vector>
 
+#include "analyze/cna.hpp"
 #include "generate/jt/jodrey_tory.hpp"
 #include "geometry/box.hpp"
 #include "util/error.hpp"
@@ -46,6 +47,15 @@ void check_valid(const JtResult& r, std::size_t n) {
   CHECK(p.summary.get_double("packing_fraction") == r.packing_fraction);
   CHECK(p.summary.get_double("iterations") == double(r.sweeps));
   CHECK(p.summary.get_double("min_distance") == r.min_distance);
+  // The crystalline fraction is the common-neighbour engine's, of the stored packing (NaN in a box too
+  // narrow for its cutoff).
+  if (*p.box > 2 * kCnaDefaultCutoff) {
+    CHECK(r.crystalline_fraction == crystalline_fraction(p));
+    CHECK(p.summary.get_double("crystalline_fraction") == r.crystalline_fraction);
+  } else {
+    CHECK(std::isnan(r.crystalline_fraction));
+    CHECK(std::isnan(p.summary.get_double("crystalline_fraction")));
+  }
 }
 
 }  // namespace
@@ -81,6 +91,9 @@ TEST_CASE("test_generate_jt_packing final density falls with the contraction rat
     INFO("C " << rates[k] << " -> " << mean[k] << ", C " << rates[k + 1] << " -> " << mean[k + 1]);
     CHECK(mean[k + 1] > mean[k]);
   }
+  // Random loose packings hold almost no close-packed grains (measured 0.001 at N = 2000, C = 1e-2; 0.01 at
+  // C = 1e-5, phi 0.646).
+  CHECK(run(1000, 1, 1e-2).crystalline_fraction < 0.01);
   // And the ends of the range where they were measured: random loose at 1e-2, near RCP at 3e-5 (bounds of
   // 2.5 and 3 single-seed sd around the 6-seed means; the 4-seed means scatter by half a single-seed sd).
   CHECK(mean[1] == Approx(0.579).margin(0.015));
@@ -148,6 +161,8 @@ TEST_CASE("test_generate_jt_packing rejects bad parameters", "[generate]") {
   CHECK_THROWS_AS(run(12, 1, 1e-3), Error);
   const JtResult r = run(16, 1, 1e-3);  // side 2.2: the smallest runs work
   check_valid(r, 16);
+  // ... but their box (side ~2.2 d) is too narrow for the common-neighbour cutoff: no crystalline fraction.
+  CHECK(std::isnan(r.crystalline_fraction));
 }
 
 TEST_CASE("test_generate_jt_packing reaches phi 0.646 at N = 2000 with the slowest tested rate", "[generate][slow]") {

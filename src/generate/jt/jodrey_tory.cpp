@@ -1,9 +1,12 @@
 #include "generate/jt/jodrey_tory.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "analyze/cna.hpp"
 #include "generate/jt/contraction_schedule.hpp"
 #include "generate/jt/overlap_removal.hpp"
 #include "geometry/box.hpp"
@@ -20,12 +23,19 @@ namespace {
 // The periodic images of a pair must stay out of reach: L > 2 (d_out + a minimal skin).
 constexpr double kMinSideOverDiameter = 2.1;
 
+// A number as a user typed it, for messages: 6 significant digits.
+std::string brief(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
 void check_parameters(const JtParameters& p) {
   if (p.n < 2) throw UsageError("--n must be at least 2");
   if (!(p.contraction > 0 && p.contraction < 1))
-    throw UsageError("--contraction must lie in (0, 1), got " + format_double(p.contraction));
+    throw UsageError("--contraction must lie in (0, 1), got " + brief(p.contraction));
   if (!(p.initial_fraction > 0 && p.initial_fraction <= 1))
-    throw UsageError("--initial-fraction must lie in (0, 1], got " + format_double(p.initial_fraction));
+    throw UsageError("--initial-fraction must lie in (0, 1], got " + brief(p.initial_fraction));
 }
 
 // Renumbers the points in cell order, so that the neighbours a sweep visits together sit together in memory
@@ -54,8 +64,8 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   if (L < kMinSideOverDiameter) {
     const double n_min = std::ceil(std::pow(kMinSideOverDiameter, 3) * 6.0 * phi0 / M_PI);
     throw Error("--n " + std::to_string(n) + " is too small: the periodic cube must be wider than " +
-                format_double(kMinSideOverDiameter) + " sphere diameters, which takes at least " +
-                std::to_string(long(n_min)) + " spheres at initial fraction " + format_double(phi0));
+                brief(kMinSideOverDiameter) + " sphere diameters, which takes at least " +
+                std::to_string(long(n_min)) + " spheres at initial fraction " + brief(phi0));
   }
   const double skin = std::min(kJtSkin, 0.49 * L - 1.0);
 
@@ -113,6 +123,9 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
     throw Error("jt: internal error: the rescaled packing has a pair at distance " + format_double(r.min_distance));
   r.sweeps = sweeps;
   r.packing_fraction = out.packing_fraction();
+  // The common-neighbour engine needs a box wider than twice its cutoff (fewer than ~20 spheres fail this).
+  r.crystalline_fraction = *out.box > 2 * kCnaDefaultCutoff ? crystalline_fraction(out, kCnaDefaultCutoff)
+                                                            : std::numeric_limits<double>::quiet_NaN();
   r.contracted = contracting;
   r.list_builds = list.builds();
 
@@ -124,7 +137,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   out.provenance.set("schedule",
                      "phi_out *= 1 - C 2^-j, j = max(0, floor(-log10(phi_out - phi_in))), once d_in has not "
                      "reached a new maximum for " + std::to_string(kJtPatience) + " sweeps");
-  out.provenance.set("moves", "every pair closer than d_out pushed apart along its axis by (d_out - r) / 2 each, all pushes of a sweep from the same configuration, summed per sphere (Jacobi)");
+  out.provenance.set("moves", "every pair closer than d_out pushed apart along its axis, each sphere by (d_out (1 + 1e-12) - r) / 2, all pushes of a sweep from the same configuration, summed per sphere (Jacobi)");
   out.provenance.set("verlet_skin", skin);
   out.provenance.set("rng", "xoshiro256** seeded by splitmix64; uniform = (u64 >> 11) * 2^-53");
   out.summary.set("packing_fraction", r.packing_fraction);
@@ -133,6 +146,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   out.summary.set("contraction", params.contraction);
   out.summary.set("seed", static_cast<long long>(params.seed));
   out.summary.set("n", static_cast<long long>(n));
+  out.summary.set("crystalline_fraction", r.crystalline_fraction);
   out.summary.set("contracted", contracting ? 1 : 0);
   return r;
 }

@@ -5,17 +5,18 @@
 //  1. N uniform random centres in a cube of side L; the outer (nominal) diameter d_out starts where the
 //     nominal packing fraction N pi d_out^3 / (6 L^3) equals the initial fraction PHI0; the inner diameter
 //     d_in is the current smallest pair distance (so phi_in <= phi_out).
-//  2. Each sweep pushes every pair closer than d_out apart to d_out (overlap_removal.hpp), then shrinks
-//     d_out by the JT schedule (contraction_schedule.hpp) with rate C.
+//  2. Each sweep pushes every pair closer than d_out apart towards d_out, all pairs at once
+//     (overlap_removal.hpp), then shrinks d_out by the JT schedule (contraction_schedule.hpp) with rate C.
 //  3. Stop when no pair is closer than d_out (d_in >= d_out), and rescale so that the closest pair is at 1.
+//  4. Report the crystalline fraction of the packing (analyze/cna.hpp).
 //
 // One addition: the contraction starts once the pushes alone stop making progress, when d_in has not reached
 // a new maximum for kJtPatience sweeps in a row (d_in, a minimum over all pairs, jitters from sweep to sweep
 // even while it rises). Until then the sweeps only relax the overlaps at PHI0. If they remove every overlap
 // first, PHI0 was below the density this contraction would have reached: the packing keeps PHI0's density
 // (phi >= PHI0, since d_out never moved), `contracted` is false, and the caller should warn. In a run
-// started above that density d_in stalls within a few sweeps of the random start, and the schedule is JT's
-// from then on.
+// started above that density d_in stalls 30-70 sweeps after the random start (measured at N = 1000 and
+// 10^4), against thousands of contracting sweeps at the useful rates; the schedule is JT's from then on.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -53,6 +54,9 @@ struct JtResult {
   long sweeps = 0;
   double packing_fraction = 0;
   double min_distance = 0;  // closest pair of the stored packing, d (>= 1 - 1e-12)
+  // Grains whose 12 neighbours within 1.255 d all share q = 4 common neighbours with them (FCC/HCP-like),
+  // from analyze/cna.hpp; NaN when the box is too narrow for that cutoff (N below ~20).
+  double crystalline_fraction = 0;
   bool contracted = true;
   std::size_t list_builds = 0;
 };
