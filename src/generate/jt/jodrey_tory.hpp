@@ -25,7 +25,8 @@
 
 namespace granpack {
 
-constexpr double kJtDefaultContraction = 1e-4;
+// The rate that reaches phi >= 0.646 at N = 10^4 (about 31000 sweeps, ~15 s of CPU here; see README).
+constexpr double kJtDefaultContraction = 5e-6;
 // Near the FCC density pi/sqrt(18) = 0.7405, above what any random packing reaches: by default every run
 // contracts.
 constexpr double kJtDefaultInitialFraction = 0.74;
