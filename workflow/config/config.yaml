@@ -75,21 +75,24 @@ stability:
     n: 500
     contractions: [1.0e-4, 1.0e-3, 1.0e-2, 0.1, 0.5, 0.9]
 
-# The cost model (CPU seconds per grain of one job, and memory), from the benchmarks (make bench and this
-# workflow's own results/timing/): it sizes the profiles (README, "Sizing") and gives the SLURM profile its
-# per-job time and memory. Between the tabulated rates it interpolates log-log.
+# The cost model (CPU seconds per grain of one job, and memory): it sizes the profiles (README, "Sizing";
+# snakemake cost_estimate --config profile=NAME) and gives the SLURM profile each job's time and memory.
+# Between the tabulated points it interpolates log-log, and extrapolates the end segments. Measured here with
+# GNU time (user + system; Intel Xeon, 2 cores shared, load 5-9) on the LS, JT and analysis engines of the
+# branches about to land (N = 500..2000, cost per grain flat in N); refresh it from results/timing/ (the
+# rusage of every job) after a default run.
 cost:
-  ls_jammed:                      # to jam (p > 1e12) at rate G
-    rates:             [500.0, 0.05, 0.0232, 0.0032, 0.00001]
-    seconds_per_grain: [2.0e-4, 1.0e-3, 2.2e-3, 1.5e-2, 4.3]
-  ls_arrested:                    # to reach phi at rate G (scales with 1/G at fixed phi)
+  ls_jammed:                      # to jam (p > 1e12) at rate G; collisions per grain ~ 260 at G >= 0.5, ~ 1/G below
+    rates:             [500.0, 0.5, 0.05, 0.01, 0.0032, 0.001, 0.0003]
+    seconds_per_grain: [3.2e-4, 3.1e-4, 5.9e-4, 1.9e-3, 5.2e-3, 1.68e-2, 5.7e-2]
+  ls_arrested:                    # to reach phi at rate G = `rate`; at another rate it scales with rate / G
     rate: 0.001
     fractions:         [0.1, 0.3, 0.45, 0.55]
-    seconds_per_grain: [1.0e-4, 1.0e-3, 3.0e-3, 6.0e-3]
+    seconds_per_grain: [3.6e-4, 9.7e-4, 1.77e-3, 2.8e-3]
   jt:                             # to finish at contraction C
-    contractions:      [0.01, 0.0001, 0.00001]
-    seconds_per_grain: [5.0e-4, 5.0e-3, 5.0e-2]
-  voronoi_seconds_per_grain: 1.0e-5
-  cna_seconds_per_grain: 3.0e-6
+    contractions:      [0.01, 0.001, 0.0001, 0.00001, 0.000001]
+    seconds_per_grain: [4.0e-5, 4.5e-5, 1.1e-4, 6.7e-4, 6.6e-3]
+  voronoi_seconds_per_grain: 3.5e-5   # periodic, N = 2000, start-up included
+  cna_seconds_per_grain: 2.0e-5       # the whole cutoff sweep in one pass
   memory_mb: {base: 200, per_grain_kb: 4}
   runtime_safety: 3               # SLURM time limit = safety x estimate, at least 5 minutes

@@ -57,7 +57,7 @@ rule cna:
         margin=lambda w: margin_option(w.stem),
     resources:
         mem_mb=lambda w: memory_mb("cna", grains(w.stem)),
-        runtime=lambda w: runtime_min("cna", len(cna_cutoffs()) * grains(w.stem)),
+        runtime=lambda w: runtime_min("cna", grains(w.stem)),
     shell:
         "{params.job} --check {input.sums} --stdout {output.json} --timing {output.timing}"
         " --rusage {output.rusage} --seal {output.sums} --sealed {output.json} --"

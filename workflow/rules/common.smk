@@ -416,7 +416,7 @@ def cost_rows():
     for stem in voronoi_stems():
         add("voronoi", f"N={grains(stem)}", cpu_seconds("voronoi", grains(stem)))
     for stem in cna_stems():
-        add("cna", f"N={grains(stem)}", len(cna_cutoffs()) * cpu_seconds("cna", grains(stem)))
+        add("cna", f"N={grains(stem)}", cpu_seconds("cna", grains(stem)))
     s = ST["ls_pressure"]
     for p in s["pressures"]:
         add("stability ls", f"N={s['n']}", cpu_seconds("ls", s["n"], s["rate"]))

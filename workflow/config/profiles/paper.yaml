@@ -5,7 +5,7 @@
 
 precision:
   fig1_pq:      {quantity: "p(q), q=2..5", se: 0.005, relative: false}
-  fig2_delta:   {quantity: Delta, se: 0.03, relative: true}
+  fig2_delta:   {quantity: Delta, se: 0.02, relative: false}
   fig3_sigma:   {quantity: sigma_v, se: 0.02, relative: true}
   fig4_k:       {quantity: k_moment, se: 0.02, relative: true}
   fig5_chi:     {quantity: chi_moment, se: 0.02, relative: true}

@@ -4,7 +4,7 @@
 
 precision:                        # deliberately loose: 2-3 replicates per point
   fig1_pq:      {quantity: "p(q), q=2..5", se: 0.05, relative: false}
-  fig2_delta:   {quantity: Delta, se: 0.5, relative: true}
+  fig2_delta:   {quantity: Delta, se: 0.2, relative: false}
   fig3_sigma:   {quantity: sigma_v, se: 0.3, relative: true}
   fig4_k:       {quantity: k_moment, se: 0.3, relative: true}
   fig5_chi:     {quantity: chi_moment, se: 0.3, relative: true}
