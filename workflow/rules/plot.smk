@@ -1,0 +1,73 @@
+# Stage 4: figures. One gnuplot script per figure (figures/<fig>.gp, sharing figures/style.gp) draws
+# figures/<fig>.pdf and .png from its one table, after checking the table's sidecar. Then the manifest: the
+# union of every sidecar this profile made, rehashed (results/MANIFEST.sha256; make verify).
+
+FIGURES = ["fig1_pq", "fig2_delta", "fig3_sigma", "fig4_k", "fig5_chi", "fig6_sigmaN", "fig7_global",
+           "fig_entropy", "fig_cutoffs", "fig_volumes", "fig_stability", "fig_speed"]
+CHECKSUMMED_FIGURES = [f for f in FIGURES if f != "fig_speed"]  # the speed chart's table is timings
+TABLES = ["packings", "points", "global", "stability", "precision"]
+FIGURE_FILES = [f"figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
+SIDECARS = sorted(
+    {sums("packings", s) for s in all_static_stems() + all_global_stems() + speed_analysed_stems() + fcc_stems()}
+    | {sums("voronoi", s) for s in voronoi_stems()}
+    | {sums("cna", s) for s in cna_stems()}
+    | {sums("volumes", d["stem"]) for d in distribution_stems()}
+    | set(stability_sums())
+    | {sums("stability", s) for s in fcc_stems()}
+    | {sums("tables", t) for t in TABLES}
+    | {sums("figures", f) for f in CHECKSUMMED_FIGURES}
+    | {sums("paper", "numbers")}
+)
+
+
+rule plot:
+    input:
+        script="figures/{fig}.gp",
+        style="figures/style.gp",
+        table=lambda w: figure_table(w.fig),
+        sums=lambda w: [] if w.fig == "fig_speed" else [sums("figures", w.fig)],
+    output:
+        pdf="figures/{fig}.pdf",
+        png="figures/{fig}.png",
+    log:
+        "results/logs/plot/{fig}.log",
+    wildcard_constraints:
+        fig="fig[A-Za-z0-9_]+",
+    params:
+        job=JOB,
+        check=lambda w, input: " ".join(f"--check {s}" for s in input.sums),
+        vars=lambda w: plot_vars(w.fig),
+    shell:
+        "({params.job} {params.check} -- gnuplot -e \"table='{input.table}'; out='{output.pdf}';"
+        " term='pdf'; {params.vars}\" {input.script}"
+        " && gnuplot -e \"table='{input.table}'; out='{output.png}'; term='png'; {params.vars}\""
+        " {input.script}) 2> {log}"
+
+
+rule manifest:
+    input:
+        SIDECARS,
+    output:
+        "results/MANIFEST.sha256",
+    log:
+        "results/logs/manifest.log",
+    script:
+        "../scripts/manifest.py"
+
+
+rule check_outputs:
+    """Every figure file is a real PDF/PNG and every table has the rows the configuration implies."""
+    input:
+        figures=FIGURE_FILES,
+        tables=list(expected_rows()),
+        sums=[sums("tables", t) for t in TABLES] + [sums("figures", f) for f in CHECKSUMMED_FIGURES],
+    output:
+        table="results/tables/check.tsv",
+        sidecar=sums("tables", "check"),
+    log:
+        "results/logs/check_outputs.log",
+    params:
+        expected=expected_rows(),
+        profile=PROFILE,
+    script:
+        "../scripts/check_outputs.py"
