@@ -40,7 +40,7 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // What a tetrahedron carries: its circumcentre, kept in the cell itself because the volume sum reads it
 // from the neighbour it is already visiting (a separate array would cost a second cache miss per facet),
 // and its number, which orders each facet's two cells so that a facet is counted once, reproducibly.
-// Cells are created with number kNone, so tetrahedra made by later insertions start unnumbered.
+// (Tetrahedra made by later insertions are renumbered by number_new_cells, whatever CGAL left in them.)
 struct CellData {
   Vec3 centre;
   std::uint32_t number = kNone;  // kNone: touches no wanted vertex, or infinite
@@ -50,6 +50,7 @@ using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;  // in
 using Cb = CGAL::Triangulation_cell_base_with_info_3<CellData, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+
 // |a||b||c| / det(a, b, c) above which a circumcentre is computed exactly. A regular tetrahedron has sqrt 2;
 // at 1e3 the floating-point error is below ~1e-12 of the edge length (a few ulps times the ratio).
 constexpr double kFlatness = 1e3;
