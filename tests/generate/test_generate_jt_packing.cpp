@@ -166,15 +166,14 @@ TEST_CASE("test_generate_jt_packing rejects bad parameters", "[generate]") {
 }
 
 TEST_CASE("test_generate_jt_packing reaches phi 0.646 at N = 2000 with the slowest tested rate", "[generate][slow]") {
-  // Measured at N = 2000, C = 5e-6, seeds 1-4: 0.64642, 0.64675, 0.64658, 0.64716 (mean 0.6467, sd 0.0003):
-  // the mean of two seeds clears 0.646 by 3 of its standard errors; each seed by 1.5 sd of the spread or
-  // more, so a single one is only held to 0.6455.
+  // Measured at N = 2000, C = 5e-6, seeds 1-4: 0.64612, 0.64676, 0.64686, 0.64738 (mean 0.64678, sd 0.0005):
+  // their mean clears 0.646 by 3 standard errors (0.00026); a single seed is held to mean - 2.5 sd = 0.6455.
   double sum = 0;
-  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
     const JtResult r = run(2000, seed, 5e-6);
     check_valid(r, 2000);
     CHECK(r.packing_fraction >= 0.6455);
     sum += r.packing_fraction;
   }
-  CHECK(sum / 2 >= 0.646);
+  CHECK(sum / 4 >= 0.646);
 }
