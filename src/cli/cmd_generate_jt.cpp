@@ -16,14 +16,17 @@ int cmd_generate_jt(int argc, char** argv) {
   Options o("granpack generate jt --n N --seed S [--contraction C] [--initial-fraction PHI0] --out F.h5 [--json]",
             "Modified Jodrey-Tory packing in a periodic cube: N random centres, overlaps pushed apart while the\n"
             "nominal diameter shrinks, until none remain; rescaled to d = 1. Smaller C: slower, denser.");
-  o.value("--n", "N", "number of spheres (>= 2; the cube must be wider than 2.1 d, about 13 spheres or more)")
+  char defaults[96];
+  std::snprintf(defaults, sizeof defaults, "%g", kJtDefaultContraction);
+  const std::string default_c = defaults;
+  std::snprintf(defaults, sizeof defaults, "%g", kJtDefaultInitialFraction);
+  const std::string default_phi0 = defaults;
+  o.value("--n", "N", "number of spheres (the cube must be wider than 2.1 d: at least 14 at PHI0 = 0.74)")
       .value("--seed", "S", "random seed (0 .. 2^64-1)")
       .value("--contraction", "C",
-             "relative decrease of the nominal packing fraction per sweep, 0 < C < 1 (default " +
-                 format_double(kJtDefaultContraction) + ")")
+             "relative decrease of the nominal packing fraction per sweep, 0 < C < 1 (default " + default_c + ")")
       .value("--initial-fraction", "PHI0",
-             "initial nominal packing fraction, 0 < PHI0 <= 1 (default " + format_double(kJtDefaultInitialFraction) +
-                 ")")
+             "initial nominal packing fraction, 0 < PHI0 <= 1 (default " + default_phi0 + ")")
       .value("--out", "F.h5", "output packing (written atomically)")
       .flag("--json", "print a JSON summary on stdout");
   if (!o.parse(argc, argv)) return 0;

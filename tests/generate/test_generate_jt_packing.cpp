@@ -73,8 +73,8 @@ TEST_CASE("test_generate_jt_packing has no overlaps at any contraction", "[gener
 
 TEST_CASE("test_generate_jt_packing final density falls with the contraction rate", "[generate]") {
   // Means over 4 seeds at N = 1000. Measured (6 seeds each, PHI0 = 0.74): C = 1e-1: 0.490 +- 0.007 (sd),
-  // 1e-2: 0.579 +- 0.006, 1e-3: 0.6232 +- 0.0013, 1e-4: 0.6395 +- 0.0008, 3e-5: 0.6435 +- 0.0006. Neighbouring
-  // means differ by at least 0.0040, 7 standard errors of the difference of two 4-seed means
+  // 1e-2: 0.579 +- 0.006, 1e-3: 0.6232 +- 0.0013, 1e-4: 0.6395 +- 0.0008, 3e-5: 0.6434 +- 0.0008. Neighbouring
+  // means differ by at least 0.0039, 6.8 standard errors of the difference of two 4-seed means
   // (0.0008 * sqrt(2 / 4) = 0.0006): a reversal would be a real failure, not noise.
   const std::vector<double> rates = {1e-1, 1e-2, 1e-3, 1e-4, 3e-5};
   std::vector<double> mean;
@@ -97,7 +97,7 @@ TEST_CASE("test_generate_jt_packing final density falls with the contraction rat
   // And the ends of the range where they were measured: random loose at 1e-2, near RCP at 3e-5 (bounds of
   // 2.5 and 3 single-seed sd around the 6-seed means; the 4-seed means scatter by half a single-seed sd).
   CHECK(mean[1] == Approx(0.579).margin(0.015));
-  CHECK(mean[4] == Approx(0.6435).margin(0.002));
+  CHECK(mean[4] == Approx(0.6434).margin(0.002));
 }
 
 TEST_CASE("test_generate_jt_packing ends in a few sweeps when the contraction is far too fast", "[generate]") {
@@ -158,7 +158,7 @@ TEST_CASE("test_generate_jt_packing rejects bad parameters", "[generate]") {
   CHECK_THROWS_AS(run(1000, 1, 1e-3, 0.0), UsageError);
   CHECK_THROWS_AS(run(1000, 1, 1e-3, 1.2), UsageError);
   // 12 spheres at 0.74 fill a cube of side 2.03 < 2.1 diameters: their images would be in reach.
-  CHECK_THROWS_AS(run(12, 1, 1e-3), Error);
+  CHECK_THROWS_AS(run(12, 1, 1e-3), UsageError);
   const JtResult r = run(16, 1, 1e-3);  // side 2.2: the smallest runs work
   check_valid(r, 16);
   // ... but their box (side ~2.2 d) is too narrow for the common-neighbour cutoff: no crystalline fraction.

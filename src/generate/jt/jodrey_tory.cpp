@@ -63,7 +63,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   const double L = std::cbrt(double(n) * (M_PI / 6.0) / phi0);
   if (L < kMinSideOverDiameter) {
     const double n_min = std::ceil(std::pow(kMinSideOverDiameter, 3) * 6.0 * phi0 / M_PI);
-    throw Error("--n " + std::to_string(n) + " is too small: the periodic cube must be wider than " +
+    throw UsageError("--n " + std::to_string(n) + " is too small: the periodic cube must be wider than " +
                 brief(kMinSideOverDiameter) + " sphere diameters, which takes at least " +
                 std::to_string(long(n_min)) + " spheres at initial fraction " + brief(phi0));
   }
@@ -137,7 +137,9 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   out.provenance.set("schedule",
                      "phi_out *= 1 - C 2^-j, j = max(0, floor(-log10(phi_out - phi_in))), once d_in has not "
                      "reached a new maximum for " + std::to_string(kJtPatience) + " sweeps");
-  out.provenance.set("moves", "every pair closer than d_out pushed apart along its axis, each sphere by (d_out (1 + 1e-12) - r) / 2, all pushes of a sweep from the same configuration, summed per sphere (Jacobi)");
+  out.provenance.set("moves",
+                     "every pair closer than d_out pushed apart along its axis, each sphere by (d_out (1 + 1e-12) - r) "
+                     "/ 2; all pushes of a sweep from the same configuration, summed per sphere (Jacobi)");
   out.provenance.set("verlet_skin", skin);
   out.provenance.set("rng", "xoshiro256** seeded by splitmix64; uniform = (u64 >> 11) * 2^-53");
   out.summary.set("packing_fraction", r.packing_fraction);

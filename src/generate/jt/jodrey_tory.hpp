@@ -62,8 +62,8 @@ struct JtResult {
   std::size_t list_builds = 0;
 };
 
-// Throws UsageError for n < 2, C outside (0, 1), PHI0 outside (0, 1], and Error for a box too small for
-// the periodic images (fewer than ~13 spheres).
+// Throws UsageError for n < 2, C outside (0, 1), PHI0 outside (0, 1], or a box too narrow for the periodic
+// images (side below 2.1 d_out: fewer than 14 spheres at PHI0 = 0.74).
 JtResult generate_jt(const JtParameters& params, const std::function<void(const JtStatus&)>& observe = {});
 
 }  // namespace granpack

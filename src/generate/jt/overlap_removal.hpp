@@ -5,12 +5,13 @@
 // (Anikeenko, Medvedev & Aste 2008) moves all overlapping pairs. Here they move simultaneously (Jacobi):
 // every pair is measured in the configuration at the start of the sweep, each sphere's displacements from
 // all its overlapping pairs are summed, and the sums are applied at the end. An isolated pair ends at
-// the outer diameter; a sphere with several overlaps moves by the sum of its pushes. So the result
-// does not depend on any visiting order, and the smallest distance the sweep measures is the exact inner
-// diameter of the configuration it started from. (Measured against the alternative of pushing pairs one
-// after another from the current positions, Gauss-Seidel: the same or slightly denser final packings at
-// slow contraction, e.g. 0.6458 vs 0.6450 at N = 2000, C = 1e-5, four seeds each, and twice as fast,
-// because no push waits for the one before it.)
+// the outer diameter; a sphere with several overlaps moves by the sum of its pushes, and overshoots: above
+// jamming the pack oscillates from sweep to sweep, a stirring that lets it settle denser. The result
+// depends on the visiting order only through the rounding of the sums, and the smallest distance the sweep
+// measures is the exact inner diameter of the configuration it started from. (Measured against pushing
+// pairs one after another from the current positions, Gauss-Seidel: slightly denser final packings at slow
+// contraction, 0.6458 vs 0.6450 at N = 2000, C = 1e-5, four seeds each, and twice as fast, because no push
+// waits for the one before it.)
 #pragma once
 #include <cstddef>
 #include <cstdint>
