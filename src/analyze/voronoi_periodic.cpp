@@ -15,7 +15,9 @@
 //
 // Width: w = width_factor times the mean spacing (L^3/N)^(1/3). Ghosts cost a share of the triangulation
 // (~6 w / L of the points); a thin layer costs searches and fix-up insertions instead. Measured with
-// bench_analyze_voronoi (N = 1e5, CPU seconds): see kGhostWidthFactor in voronoi.hpp.
+// bench_analyze_voronoi (1e5 Poisson points, CPU seconds, loaded machine): factor 1.0: 1.06 s (23059 ghosts,
+// 9247 of them fix-ups), 1.25: 0.98 s, 1.5: 0.95 s (21948, 1074), 2.0: 1.17 s (28397, 45), 2.5: 1.14 s
+// (36267, 0); jittered FCC alike. Hence kGhostWidthFactor = 1.5.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -43,7 +45,8 @@ Point to_point(const Vec3& p) { return Point(p[0], p[1], p[2]); }
 // One triangulation attempt with a fixed layer width; certify() reports what the attempt lacks.
 class Attempt {
  public:
-  Attempt(const Points& x, double L, double w) : x_(x), n_(x.size()), ghosts_(x, L, w), spacing_(std::cbrt(L * L * L / double(n_))) {
+  Attempt(const Points& x, double L, double w)
+      : x_(x), n_(x.size()), ghosts_(x, L, w), spacing_(std::cbrt(L * L * L / double(n_))) {
     const auto& images = ghosts_.images();
     std::vector<std::pair<Point, std::uint32_t>> input;
     input.reserve(n_ + images.size());
@@ -81,7 +84,7 @@ class Attempt {
 
   void fill(VoronoiCells& out) {
     out.volume.assign(n_, 0.0);
-    out.min_distance = std::sqrt(accumulate_volumes(dt_, cells_, wanted_, out.volume));
+    out.min_distance = std::sqrt(accumulate_volumes(dt_, wanted_, out.volume));
     out.has_cell.assign(n_, 1);
     out.ghosts = dt_.number_of_vertices() - n_;
     out.fixup_images = fixups_;
@@ -100,7 +103,8 @@ class Attempt {
   }
 
   // Appends to `missing` the absent images inside the spheres of the numbered tetrahedra among `cells`
-  // (each image once, and only those not already inserted). False if a sphere is too large to search (reaches half the box).
+  // (each image once, and only those not already inserted). False if a sphere is too large to search
+  // (it reaches half the box).
   template <class Cells>
   bool find_missing(const Cells& cells, std::vector<PeriodicImage>& missing) {
     const double L = ghosts_.box(), w = ghosts_.width();
@@ -113,8 +117,8 @@ class Attempt {
     std::vector<Ball> outside;
     double reach_max = 0;
     for (auto t : cells) {
-      if (t->info() == kNone) continue;
-      const Vec3& c = cells_.centre[t->info()];
+      if (t->info().number == kNone) continue;
+      const Vec3& c = t->info().centre;
       const double r = (to_vec(t->vertex(0)->point()) - c).norm();
       bool inside = true;
       for (int k = 0; k < 3; ++k) inside = inside && c[k] - r > -w + tol && c[k] + r < L + w - tol;
@@ -145,7 +149,7 @@ class Attempt {
   PeriodicGhosts ghosts_;
   Delaunay dt_;
   std::vector<std::uint8_t> wanted_;  // by vertex info: the real points
-  Circumcentres cells_;
+  CellCounts cells_;
   double spacing_;
   std::unique_ptr<PeriodicImageSearch> search_;
   std::unordered_set<std::uint64_t> inserted_;  // fix-up images (outside the region)
