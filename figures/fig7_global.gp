@@ -5,6 +5,7 @@ width = 6.8; height = 2.8
 load "figures/style.gp"
 set multiplot layout 1, 2
 n_sizes = words(sizes)
+set xrange [0.545:0.665]  # jammed packings only: the RLP and RCP lines inside the frame
 set ylabel "k_{glob} / N,  k_{local}"
 set key top left
 eval mark_transitions

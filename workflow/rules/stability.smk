@@ -135,7 +135,7 @@ rule stability_ls:
         **WILDCARDS,
     params:
         job=JOB,
-        seed=lambda w: seed(f"stability/ls/n{w.n}/g{w.g}/p{w.p}"),
+        seed=lambda w: seed(f"stability/ls/n{w.n}/g{w.g}"),  # one trajectory, stopped at each pressure
         h5=lambda w: f"results/stability/ls/n{w.n}/g{w.g}/p{w.p}.h5",
     resources:
         runtime=lambda w: runtime_min("ls", int(w.n), float(w.g)),

@@ -1,8 +1,8 @@
 """The stability table and figure: where each method fails, measured by this run's own jobs.
 - Voronoi: cells of a jittered FCC lattice that differ from d^3/sqrt 2 by more than the tolerance (or are
   missing), for granpack voronoi and for Debian's voro++ command line.
-- LS near jamming: density, closest pair (gap or overlap) and pressure reached at each --max-pressure, or
-  the generator's own failure message.
+- LS near jamming: one trajectory stopped at each --max-pressure: density, pressure reached, the overlap
+  the generator removed before storing (round-off near contact), the stored closest pair, or its refusal.
 - JT: final density and whether the nominal diameter contracted, at each contraction rate.
 - Experiments: the apparent overlap of a measured sample (reported, not fatal).
 Writes results/tables/stability.tsv (one row per case: method, condition, measured, outcome, what the
@@ -78,19 +78,21 @@ def main(sm):
         info = wf.read_json(f"results/stability/{stem}.info.json") if info_status["exit_status"] == 0 else {}
         phi = float(gen.get("packing_fraction", wf.NAN))
         dmin = float(info.get("min_distance", wf.NAN))
-        gap = dmin - 1
+        removed = float(gen.get("overlap_removed", wf.NAN))
+        pressure = float(gen.get("reduced_pressure", wf.NAN))
         ok = status["exit_status"] == 0
-        fig.append(dict(panel="ls", method="granpack generate ls", x=case["pressure"], y=gap, y2=phi,
-                        y3=float(gen.get("reduced_pressure", wf.NAN)), status="ok" if ok else "failed"))
+        fig.append(dict(panel="ls", method="granpack generate ls", x=case["pressure"], y=removed, y2=phi, y3=pressure,
+                        status="ok" if ok else "failed"))
         if ok:
-            measured = (f"phi {phi:.6f}, reduced pressure {float(gen.get('reduced_pressure', wf.NAN)):.3g}, "
-                        f"closest pair {dmin:.15g} d ({'gap' if gap >= 0 else 'OVERLAP'} {abs(gap):.3g} d)")
-            outcome = "no overlap" if gap >= -1e-9 else "OVERLAP beyond 1e-9 d"
+            measured = (f"phi {phi:.6f} at reduced pressure {pressure:.3g}; overlap removed before storing "
+                        f"{removed:.3g} d; stored closest pair {dmin:.15g} d; {gen.get('recoveries', 0)} round-off "
+                        f"recoveries; {gen.get('mean_contacts', wf.NAN)} contacts per grain")
+            outcome = "no overlap" if dmin >= 1 - 1e-12 and removed <= 1e-9 else "OVERLAP beyond 1e-9 d"
         else:
             measured = f"exit {status['exit_status']}: {status['message']}"
             outcome = "refused" if status["exit_status"] in (1, 2) else "FAILS"
         table.append(dict(method="granpack generate ls", condition=f"N {stem.split('/')[1][1:]}, G {sm.params.ls_rate:g}, "
-                          f"--max-pressure {case['pressure']:g}", measured=measured, outcome=outcome,
+                          f"--max-pressure {case['pressure']:g} (one trajectory)", measured=measured, outcome=outcome,
                           remedy="jammed packings stop at reduced pressure 1e12 (the default)"))
     for case in sm.params.jt:
         stem = case["stem"]
@@ -122,7 +124,7 @@ def main(sm):
     wf.write_text(sm.output.table, wf.tsv(title, cols, table))
     fcols = [("panel", "-", "voronoi, ls or jt"), ("method", "-", "engine"),
              ("x", "-", "voronoi: jitter (d); ls: --max-pressure; jt: contraction C"),
-             ("y", "-", "voronoi: cells wrong or missing; ls: closest pair - 1 (d); jt: final packing fraction"),
+             ("y", "-", "voronoi: cells wrong or missing; ls: overlap removed before storing (d); jt: final packing fraction"),
              ("y2", "-", "voronoi: largest relative cell error; ls: packing fraction; jt: steps"),
              ("y3", "-", "ls: reduced pressure reached"), ("status", "-", "ok or failed")]
     wf.write_text(sm.output.fig, wf.tsv(title + ": the numbers drawn", fcols, fig))

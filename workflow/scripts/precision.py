@@ -39,6 +39,8 @@ def main(sm):
                 else f"N={r['n']}:G={r['rate']}"
             for vcol, scol in pairs:
                 v, se = wf.to_float(r[vcol]), wf.to_float(r[scol])
+                if not math.isfinite(v):
+                    continue  # the quantity is undefined there (e.g. Delta without pairs of q = 2 or 4): no point
                 err = se / abs(v) if target["relative"] else se
                 if not math.isfinite(err):
                     missing_se.append(name)
@@ -70,7 +72,8 @@ def main(sm):
     for r in rows:
         if not r["met"]:
             print(f"precision: {r['figure']} misses its target {r['target']} ({r['quantity']}): worst "
-                  f"{r['worst']:.3g} at {r['worst_point']}; needs {r['replicates_needed']} replicates", file=sys.stderr)
+                  f"{r['worst']:.3g} at {r['worst_point']}, which needs {r['replicates_needed']} replicates; "
+                  f"points without an error bar: {r['no_error_bar']}", file=sys.stderr)
 
 
 if __name__ == "__main__":
