@@ -18,8 +18,10 @@
 //     order with the last vertex as hint 4.67 s; Fast_location hierarchy 2.55 s, sorted 1.04 s. So: sorted.
 //   - A flat-array Bowyer-Watson with the same filtered predicates and perturbation (a prototype) built the
 //     triangulation in 0.645 s against CGAL's 0.747 s: 1.16x, too little to trade CGAL's tested code for.
-// The triangulation is about 60% of the engine's time and first-touch page faults of its cells another 15%;
-// the volume sum ~10%. bench_voronoi.sh records the end-to-end rates next to voro++'s.
+// The triangulation is about 60% of the engine's time and the volume sum ~10%. The first touch of the
+// triangulation's memory cost another ~15% in page faults until its containers took their memory from
+// 32 MiB huge-page chunks (util/huge_arena.hpp: 27000 faults -> 5600 at 1e5 points, 15-18% less CPU time
+// in interleaved runs). bench_voronoi.sh records the end-to-end rates next to voro++'s.
 #pragma once
 #include <cstdint>
 #include <vector>

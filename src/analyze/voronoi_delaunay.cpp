@@ -13,6 +13,10 @@
 
 namespace granpack::voronoi_detail {
 
+static_assert(std::is_base_of_v<HugeArenaAllocator<Tds::Cell>, Tds::Cell_range::allocator_type> &&
+                  std::is_base_of_v<HugeArenaAllocator<Tds::Vertex>, Tds::Vertex_range::allocator_type>,
+              "the triangulation's containers must allocate from the huge-page arena");
+
 namespace {
 
 using Exact = CGAL::Simple_cartesian<CGAL::Exact_rational>;

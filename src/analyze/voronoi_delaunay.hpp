@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "geometry/vec3.hpp"
+#include "util/huge_arena.hpp"
 
 namespace granpack::voronoi_detail {
 
@@ -46,14 +47,57 @@ struct CellData {
   std::uint32_t number = kNone;  // kNone: touches no wanted vertex, or infinite
 };
 
-using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>;  // info: the point's index
-using Cb = CGAL::Triangulation_cell_base_with_info_3<CellData, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
-using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
-using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+// CGAL's cell and vertex bases under names of our own, so that std::allocator can be specialised for them
+// (below): the triangulation's containers then take their memory from the huge-page arena.
+template <class Base>
+struct ArenaCell : Base {
+  using Base::Base;
+  template <class Tds2>
+  struct Rebind_TDS {
+    using Other = ArenaCell<typename Base::template Rebind_TDS<Tds2>::Other>;
+  };
+};
+template <class Base>
+struct ArenaVertex : Base {
+  using Base::Base;
+  template <class Tds2>
+  struct Rebind_TDS {
+    using Other = ArenaVertex<typename Base::template Rebind_TDS<Tds2>::Other>;
+  };
+};
+
+using Vb = ArenaVertex<CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, K>>;  // info: point index
+using Cb = ArenaCell<CGAL::Triangulation_cell_base_with_info_3<CellData, K, CGAL::Delaunay_triangulation_cell_base_3<K>>>;
 
 // |a||b||c| / det(a, b, c) above which a circumcentre is computed exactly. A regular tetrahedron has sqrt 2;
 // at 1e3 the floating-point error is below ~1e-12 of the edge length (a few ulps times the ratio).
 constexpr double kFlatness = 1e3;
+
+}  // namespace granpack::voronoi_detail
+
+// The allocators of the triangulation's cell and vertex containers (CGAL's Compact_container uses
+// std::allocator): the huge-page arena (util/huge_arena.hpp). Specialising std::allocator is allowed for
+// program-defined types; voronoi_delaunay.cpp checks that the containers pick these up.
+namespace std {
+template <class B>
+struct allocator<granpack::voronoi_detail::ArenaCell<B>> : granpack::HugeArenaAllocator<granpack::voronoi_detail::ArenaCell<B>> {
+  allocator() = default;
+  template <class U>
+  allocator(const allocator<U>&) {}
+};
+template <class B>
+struct allocator<granpack::voronoi_detail::ArenaVertex<B>>
+    : granpack::HugeArenaAllocator<granpack::voronoi_detail::ArenaVertex<B>> {
+  allocator() = default;
+  template <class U>
+  allocator(const allocator<U>&) {}
+};
+}  // namespace std
+
+namespace granpack::voronoi_detail {
+
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 
 inline Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 
