@@ -13,7 +13,7 @@ set xrange [0:4]
 sel(s, name) = (strcol("selector") eq s && strcol("status") eq "ok") ? column(name) : NaN
 do for [i = 1:n_panels] {
   s = word(panels, i)
-  set title s font ",8"
+  set title s font ",8" noenhanced
   plot table using (sel(s, "x")):"density":"density_se" with yerrorbars lc rgb family[1] pt 7 ps 0.3 notitle, \
        table using (sel(s, "x")):"fit_moment" with lines lc rgb family[2] lw 1.2 title "k moment", \
        table using (sel(s, "x")):"fit_mle" with lines lc rgb family[3] dt 2 lw 1.2 title "k ML"

@@ -96,6 +96,7 @@ rule fcc_voronoi:
         status="results/stability/fcc/c{cells}/eps{eps}.voronoi_status.json",
         txt="results/stability/fcc/c{cells}/eps{eps}.volumes.txt",
         sums="results/sha256/stability/fcc/c{cells}/eps{eps}.voronoi.sha256",
+        timing="results/timing/stability/fcc/c{cells}/eps{eps}.voronoi.json",
     log:
         "results/logs/stability/fcc/c{cells}/eps{eps}.voronoi.log",
     wildcard_constraints:
@@ -108,7 +109,8 @@ rule fcc_voronoi:
         h5=lambda w: f"results/stability/fcc/c{w.cells}/eps{w.eps}.volumes.h5",
     shell:
         "(rm -f {params.h5}"
-        " && {params.job} --check {input.sums} --allow-failure {output.status} --stdout {output.json} --"
+        " && {params.job} --check {input.sums} --allow-failure {output.status} --stdout {output.json}"
+        " --timing {output.timing} --"
         " {input.granpack} voronoi {input.h5} --out {params.h5} --json"
         " && if [ -e {params.h5} ]; then {params.dump} {params.h5} {params.dataset} {output.txt};"
         " else : > {output.txt}; fi"
@@ -127,6 +129,7 @@ rule stability_ls:
         info_status="results/stability/ls/n{n}/g{g}/p{p}.info_status.json",
         sums="results/sha256/stability/ls/n{n}/g{g}/p{p}.sha256",
         rusage="results/timing/rusage/stability/ls/n{n}/g{g}/p{p}.tsv",
+        timing="results/timing/stability/ls/n{n}/g{g}/p{p}.json",
     log:
         "results/logs/stability/ls/n{n}/g{g}/p{p}.log",
     benchmark:
@@ -141,8 +144,8 @@ rule stability_ls:
         runtime=lambda w: runtime_min("ls", int(w.n), float(w.g)),
     shell:
         "(rm -f {params.h5}"
-        " && {params.job} --allow-failure {output.status} --stdout {output.json} --rusage {output.rusage} --"
-        " {input.granpack} generate ls --n {wildcards.n} --seed {params.seed} --growth-rate {wildcards.g}"
+        " && {params.job} --allow-failure {output.status} --stdout {output.json} --timing {output.timing}"
+        " --rusage {output.rusage} -- {input.granpack} generate ls --n {wildcards.n} --seed {params.seed} --growth-rate {wildcards.g}"
         " --max-pressure {wildcards.p} --out {params.h5} --json"
         " && {params.job} --allow-failure {output.info_status} --stdout {output.info}"
         " --seal {output.sums} --sealed {params.h5} --sealed {output.json} --sealed {output.status}"
@@ -159,6 +162,7 @@ rule stability_jt:
         status="results/stability/jt/n{n}/c{c}.status.json",
         sums="results/sha256/stability/jt/n{n}/c{c}.sha256",
         rusage="results/timing/rusage/stability/jt/n{n}/c{c}.tsv",
+        timing="results/timing/stability/jt/n{n}/c{c}.json",
     log:
         "results/logs/stability/jt/n{n}/c{c}.log",
     benchmark:
@@ -173,8 +177,8 @@ rule stability_jt:
         runtime=lambda w: runtime_min("jt", int(w.n), float(w.c)),
     shell:
         "(rm -f {params.h5}"
-        " && {params.job} --allow-failure {output.status} --stdout {output.json} --rusage {output.rusage}"
-        " --seal {output.sums} --sealed {params.h5} --sealed {output.json} --sealed {output.status} --"
+        " && {params.job} --allow-failure {output.status} --stdout {output.json} --timing {output.timing}"
+        " --rusage {output.rusage} --seal {output.sums} --sealed {params.h5} --sealed {output.json} --sealed {output.status} --"
         " {input.granpack} generate jt --n {wildcards.n} --seed {params.seed} --contraction {wildcards.c}"
         " --out {params.h5} --json) 2> {log}"
 

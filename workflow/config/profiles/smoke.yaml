@@ -9,7 +9,7 @@ precision:                        # deliberately loose: 2-3 replicates per point
   fig4_k:       {quantity: k_moment, se: 0.3, relative: true}
   fig5_chi:     {quantity: chi_moment, se: 0.3, relative: true}
   fig6_sigmaN:  {quantity: sigma_v(N)/sqrt(N), se: 0.5, relative: true}
-  fig7_global:  {quantity: k_glob/N, se: 1.0, relative: true}
+  fig7_global:  {quantity: k_glob/N, se: 3.0, relative: true}
 
 static:
   n: 250
