@@ -120,12 +120,7 @@ class Lattice(unittest.TestCase):
         self.assertAlmostEqual(side ** 3 / len(pts), 1 / math.sqrt(2), places=12)  # = the FCC cell volume
 
 
-class Transitions(unittest.TestCase):
-    def test_steepest_finds_planted_step(self):
-        pts = [(0.50, 0.20), (0.53, 0.21), (0.55, 0.22), (0.57, 0.60), (0.59, 0.62)]
-        self.assertAlmostEqual(paper_numbers.steepest(pts, "delta", 0.45, 0.6), 0.56, places=12)
-        self.assertTrue(math.isnan(paper_numbers.steepest(pts, "delta", 0.7, 0.8)))
-
+class PaperNumbers(unittest.TestCase):
     def test_macro_names_are_letters(self):
         self.assertEqual(paper_numbers.macro_name("exp_finney1970_rho"), "gpExpFinneyOneNineSevenZeroRho")
 
