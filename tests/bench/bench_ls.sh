@@ -13,16 +13,16 @@ RUN="$BENCH_BIN/bench_generate_ls_run"
 REFERENCE_CPU_SECONDS=43        # Skoge/Donev code, N = 1e4, G = 0.0232, these machines (issue 3)
 REFERENCE_RATE=230000           # its collisions per CPU second, 2.0-2.6e5 (issue 3), mid value
 
-printf 'section\tn\tgrowth_rate\tgamma\tcalendar\tstop_reason\tpacking_fraction\tcollisions\tevents\tcpu_seconds\tcollisions_per_second\tevents_per_second\tpeak_rss_kb\tcollisions_per_particle\tload_average\n'
+printf 'section\tn\tgrowth_rate\tgamma\tcalendar\tstop_reason\tpacking_fraction\tcollisions\tevents\tcpu_seconds\tcollisions_per_second\tevents_per_second\tpeak_rss_kb\tcollisions_per_particle\tlist_rebuilds\tload_average\n'
 row() {  # section n g calendar-flag
   local section=$1 n=$2 g=$3 flag=${4:-}
   local load; load=$(cut -d' ' -f1 /proc/loadavg)
   local out; out=$("$RUN" "$n" "$g" 1 $flag)
-  IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss <<< "$out"
+  IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$out"
   local cal=heap; [ "$flag" = "--tournament" ] && cal=tournament
   awk -v s="$section" -v n="$rn" -v g="$rg" -v cal="$cal" -v reason="$reason" -v phi="$phi" -v c="$coll" \
-      -v e="$events" -v cpu="$cpu" -v cps="$cps" -v eps="$eps" -v rss="$rss" -v load="$load" \
-      'BEGIN { printf "%s\t%s\t%s\t%g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%.1f\t%s\n", s, n, g, 2 * g, cal, reason, phi, c, e, cpu, cps, eps, rss, c / n, load }'
+      -v e="$events" -v cpu="$cpu" -v cps="$cps" -v eps="$eps" -v rss="$rss" -v rebuilds="$rebuilds" -v load="$load" \
+      'BEGIN { printf "%s\t%s\t%s\t%g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%.1f\t%s\t%s\n", s, n, g, 2 * g, cal, reason, phi, c, e, cpu, cps, eps, rss, c / n, rebuilds, load }'
 }
 
 for g in 500 5 0.5 0.05 0.0069 0.0032; do row rate 1000 "$g"; done
@@ -35,8 +35,8 @@ row calendar 10000 0.0232 --tournament
 
 # The target row, from a fresh run of the reference case.
 load=$(cut -d' ' -f1 /proc/loadavg)
-IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss <<< "$("$RUN" 10000 0.0232 1)"
+IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$("$RUN" 10000 0.0232 1)"
 awk -v phi="$phi" -v cpu="$cpu" -v cps="$cps" -v ref="$REFERENCE_CPU_SECONDS" -v refr="$REFERENCE_RATE" -v load="$load" \
-  'BEGIN { printf "target\t10000\t0.0232\t0.0464\theap\tcpu_ratio_to_reference=%.3f\t%s\t\t\t%s\t%s\t\t\trate_ratio_to_reference=%.2f\t%s\n", cpu / ref, phi, cpu, cps, cps / refr, load }'
+  'BEGIN { printf "target\t10000\t0.0232\t0.0464\theap\tcpu_ratio_to_reference=%.3f\t%s\t\t\t%s\t%s\t\t\trate_ratio_to_reference=%.2f\t\t%s\n", cpu / ref, phi, cpu, cps, cps / refr, load }'
 calib=$("$BENCH_BIN/bench_util_calibrate" | cut -f2)
-printf 'calibration\t\t\t\t\t\t\t\t\t\t%s\t\t\titerations_per_second\t%s\n' "$calib" "$(cut -d' ' -f1 /proc/loadavg)"
+printf 'calibration\t\t\t\t\titerations_per_second\t\t\t\t\t%s\t\t\t\t\t%s\n' "$calib" "$(cut -d' ' -f1 /proc/loadavg)"

@@ -35,6 +35,11 @@ class CellList {
 
   const std::uint32_t* members(std::uint32_t cell) const { return &slots_[std::size_t(cell) * capacity_]; }
   std::uint32_t count(std::uint32_t cell) const { return count_[cell]; }
+  std::uint32_t capacity() const { return capacity_; }  // the most members a cell can hold now
+  void prefetch(std::uint32_t cell) const {
+    __builtin_prefetch(&count_[cell]);
+    __builtin_prefetch(&slots_[std::size_t(cell) * capacity_]);
+  }
 
  private:
   void grow();

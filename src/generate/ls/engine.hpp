@@ -131,6 +131,10 @@ class Engine {
   void advance(std::uint32_t i);
   void predict(std::uint32_t i) { lists_ ? predict_listed(i) : predict_cells(i); }
   void predict_cells(std::uint32_t i);
+  // Memory-latency hiding (no effect on results): ask for the lines a prediction of i will read, or for the
+  // bodies of i's listed neighbours, before they are needed. At N >= 1e5 the state does not fit in cache.
+  void prefetch_for_prediction(std::uint32_t i) const;
+  void prefetch_neighbours(std::uint32_t i) const;
   void predict_listed(std::uint32_t i);
   double transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const;
   double exit_time(std::uint32_t i, const double xi[3]) const;
@@ -156,6 +160,12 @@ class Engine {
   Calendar calendar_;
   bool lists_ = false;
   std::vector<BoundingSphere> sphere_;
+  // predict_cells' gathered candidates (27 cells' worth; grows with the cell capacity).
+  struct Candidate {
+    std::uint32_t j;
+    std::uint8_t image;
+  };
+  std::vector<Candidate> candidates_;
   // Particle i's list: list_of(i)[0] = count, then the neighbours; list_stride_ words per particle, a multiple
   // of one cache line (16 words), so a list of up to 15 neighbours is a single line.
   struct alignas(64) ListLine {

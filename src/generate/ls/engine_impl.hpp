@@ -150,14 +150,14 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   const int n = cells_.per_side();
   const auto& ci = coord_[i];
 
-  // Collisions with the particles of the 27 neighbour cells (and their images).
-  const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
-  const double rate = 2.0 * growth_rate_;
-  double best = kNever;
-  std::uint32_t partner = 0;
-  std::uint8_t image = 0;
-  bool found = false;
-  for (int dz = -1; dz <= 1; ++dz) {
+  // Collisions with the particles of the 27 neighbour cells (and their images). Three passes, so that the
+  // memory latency is paid once per pass rather than once per candidate (at N = 1e5 the bodies do not fit in
+  // cache, and a serial miss per candidate made this loop 3x slower per event than at 1e4): find the 27 cells
+  // and prefetch their slots; gather the candidates and prefetch their bodies; then test them, in the same
+  // order as a plain triple loop would (same arithmetic, same result).
+  std::uint32_t cell[27];
+  std::uint8_t cell_image[27];
+  for (int dz = -1, q = 0; dz <= 1; ++dz) {
     int cz = ci[2] + dz;
     const int mz = cz < 0 ? -1 : (cz >= n ? 1 : 0);
     cz -= mz * n;
@@ -165,36 +165,56 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
       int cy = ci[1] + dy;
       const int my = cy < 0 ? -1 : (cy >= n ? 1 : 0);
       cy -= my * n;
-      for (int dx = -1; dx <= 1; ++dx) {
+      for (int dx = -1; dx <= 1; ++dx, ++q) {
         int cx = ci[0] + dx;
         const int mx = cx < 0 ? -1 : (cx >= n ? 1 : 0);
         cx -= mx * n;
-        const std::uint32_t cell = cells_.index(cx, cy, cz);
-        const std::uint32_t* members = cells_.members(cell);
-        const std::uint32_t count = cells_.count(cell);
-        for (std::uint32_t s = 0; s < count; ++s) {
-          const std::uint32_t j = members[s];
-          if (j == i) continue;
-          const Body& bj = body_[j];
-          const double dtj = t0 - bj.t;
-          const double rx = xi[0] - (bj.x[0] + bj.v[0] * dtj + mx);
-          const double ry = xi[1] - (bj.x[1] + bj.v[1] * dtj + my);
-          const double rz = xi[2] - (bj.x[2] + bj.v[2] * dtj + mz);
-          const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
-          const double b = rx * vx + ry * vy + rz * vz - sigma * rate;
-          const double a = vx * vx + vy * vy + vz * vz - rate * rate;
-          if (b >= 0.0 && a >= 0.0) continue;  // opening for ever
-          const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
-          if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) continue;
-          const double t = t0 + first_contact_time(a, b, c);
-          if (t < best && t < bj.event_time) {
-            best = t;
-            partner = j;
-            image = image_code(mx, my, mz);
-            found = true;
-          }
-        }
+        cell[q] = cells_.index(cx, cy, cz);
+        cell_image[q] = image_code(mx, my, mz);
+        cells_.prefetch(cell[q]);
       }
+    }
+  }
+  if (candidates_.size() < 27 * std::size_t(cells_.capacity())) candidates_.resize(27 * std::size_t(cells_.capacity()));
+  Candidate* cand = candidates_.data();
+  std::uint32_t m = 0;
+  for (int q = 0; q < 27; ++q) {
+    const std::uint32_t* members = cells_.members(cell[q]);
+    const std::uint32_t count = cells_.count(cell[q]);
+    for (std::uint32_t s = 0; s < count; ++s) {
+      const std::uint32_t j = members[s];
+      __builtin_prefetch(&body_[j]);
+      cand[m] = {j, cell_image[q]};
+      m += j != i;
+    }
+  }
+  const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
+  const double rate = 2.0 * growth_rate_;
+  double best = kNever;
+  std::uint32_t partner = 0;
+  std::uint8_t image = 0;
+  bool found = false;
+  for (std::uint32_t s = 0; s < m; ++s) {
+    const std::uint32_t j = cand[s].j;
+    double off[3];
+    image_offset(cand[s].image, off);
+    const Body& bj = body_[j];
+    const double dtj = t0 - bj.t;
+    const double rx = xi[0] - (bj.x[0] + bj.v[0] * dtj + off[0]);
+    const double ry = xi[1] - (bj.x[1] + bj.v[1] * dtj + off[1]);
+    const double rz = xi[2] - (bj.x[2] + bj.v[2] * dtj + off[2]);
+    const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
+    const double b = rx * vx + ry * vy + rz * vz - sigma * rate;
+    const double a = vx * vx + vy * vy + vz * vz - rate * rate;
+    if (b >= 0.0 && a >= 0.0) continue;  // opening for ever
+    const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
+    if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) continue;
+    const double t = t0 + first_contact_time(a, b, c);
+    if (t < best && t < bj.event_time) {
+      best = t;
+      partner = j;
+      image = cand[s].image;
+      found = true;
     }
   }
   // The transfer, computed exactly only if it may come first (a collision wins only if strictly earlier).
@@ -262,6 +282,22 @@ double Engine<Calendar>::exit_time(std::uint32_t i, const double xi[3]) const {
   else tau = g > 0 ? m / g : kNever;
   if (g > 0 && tau > m / g) tau = m / g;  // the skin is used up by growth alone by then
   return now_ + tau * (1.0 - 1e-9);      // a hair early: an early rebuild is harmless, a late one is not
+}
+
+template <class Calendar>
+void Engine<Calendar>::prefetch_for_prediction(std::uint32_t i) const {
+  __builtin_prefetch(&body_[i]);
+  __builtin_prefetch(&coord_[i]);
+  if (lists_) {
+    __builtin_prefetch(list_of(i));
+    __builtin_prefetch(&sphere_[i]);
+  }
+}
+
+template <class Calendar>
+void Engine<Calendar>::prefetch_neighbours(std::uint32_t i) const {
+  const std::uint32_t* list = list_of(i);
+  for (std::uint32_t s = 1; s <= list[0]; ++s) __builtin_prefetch(&body_[list[s]]);
 }
 
 template <class Calendar>
@@ -441,6 +477,7 @@ bool Engine<Calendar>::use_neighbour_lists() {
 template <class Calendar>
 void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
   const std::uint32_t j = event_[i].partner;
+  prefetch_for_prediction(j);
   double m[3];
   image_offset(event_[i].code, m);
   advance(i);
@@ -471,6 +508,7 @@ void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
   // The partner's pending event is now a check at this instant (so i cannot pick it again now); both
   // re-predict, i first, as in the reference.
   event_[j].kind = EventKind::kCheck;
+  if (lists_) prefetch_neighbours(j);  // j's list line was asked for on entry; its neighbours load meanwhile
   predict(i);
   predict(j);
 }
@@ -503,6 +541,7 @@ CycleReport Engine<Calendar>::run(std::uint64_t max_events, double horizon) {
   const std::uint64_t events0 = counters_.events();
   while (counters_.events() - events0 < max_events) {
     const std::uint32_t i = calendar_.top();
+    prefetch_for_prediction(i);
     const double t = calendar_.top_time();
     if (t > horizon) {
       now_ = horizon;

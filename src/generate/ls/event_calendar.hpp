@@ -62,6 +62,12 @@ class BinaryHeapCalendar {
       while (true) {
         std::size_t child = 2 * k + 1;
         if (child >= n) break;
+        // Ask for the four grandchildren (64 bytes, over at most two cache lines) while comparing the children:
+        // below the cached top levels of a large heap each level is a miss, and this overlaps them.
+        if (4 * k + 6 < n) {
+          __builtin_prefetch(&heap_[4 * k + 3]);
+          __builtin_prefetch(&heap_[4 * k + 6]);
+        }
         if (child + 1 < n && earlier(heap_[child + 1], heap_[child])) ++child;
         if (!earlier(heap_[child], e)) break;
         place(k, heap_[child]);
