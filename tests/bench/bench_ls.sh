@@ -2,6 +2,7 @@
 # make bench section "ls": the Lubachevsky-Stillinger generator. Prints TSV on stdout:
 #  - rate: collisions and events per CPU second, CPU seconds, peak memory, collisions needed to jam, for
 #    N = 1e3, 1e4, 1e5 and several growth rates (one seed each; CPU time from getrusage in-process);
+#  - scaling: collisions per grain needed to jam against G (a fit over the rate rows; flat in N);
 #  - calendar: the two event calendars on the same run (identical event order, so only the time differs);
 #  - target: CPU time to jam N = 1e4 at G = 0.0232 against the reference code's 43 s on this machine type
 #    (issue 3: target ratio <= 0.5, reaching phi 0.629 +- 0.004), and collisions/s against its 2.0-2.6e5;
@@ -25,11 +26,20 @@ row() {  # section n g calendar-flag
       'BEGIN { printf "%s\t%s\t%s\t%g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%.1f\t%s\t%s\n", s, n, g, 2 * g, cal, reason, phi, c, e, cpu, cps, eps, rss, c / n, rebuilds, load }'
 }
 
-for g in 500 5 0.5 0.05 0.0069 0.0032; do row rate 1000 "$g"; done
-for g in 500 0.5 0.05 0.0232 0.0032; do row rate 10000 "$g"; done
-if [ "${LS_BENCH_QUICK:-0}" != 1 ]; then
-  for g in 500 0.05; do row rate 100000 "$g"; done
-fi
+rates=$(mktemp); trap 'rm -f "$rates"' EXIT
+{
+  for g in 500 5 0.5 0.05 0.0069 0.0032 0.001; do row rate 1000 "$g"; done
+  for g in 500 0.5 0.05 0.0232 0.0032; do row rate 10000 "$g"; done
+  if [ "${LS_BENCH_QUICK:-0}" != 1 ]; then
+    for g in 500 0.05; do row rate 100000 "$g"; done
+  fi
+} | tee "$rates"
+# The scaling law behind the cost of a profile: collisions per grain to jam, C/N = A G^-b, least squares in
+# log-log over the rows with G <= 0.05 (below the kick-dominated plateau of ~270 per grain at G >= 0.5).
+awk -F'\t' '$3 <= 0.05 { x = log($3); y = log($14); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
+  $3 >= 0.5 { plateau += $14; m++ }
+  END { b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = exp((sy - b * sx) / n);
+        printf "scaling\t\t<=0.05\t\t\tcollisions_per_particle=%.4g*G^%.3f\t\t\t\t\t\t\t\t%.1f\t\t\n", a, b, plateau / m }' "$rates"
 row calendar 10000 0.0232
 row calendar 10000 0.0232 --tournament
 
