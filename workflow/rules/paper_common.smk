@@ -67,7 +67,8 @@ def _provenance_spec():
         "fig_speed": fig(speed, _records(speed) + _records(speed_analysed_stems(), ("voronoi",))),
         "fig_stability": fig(stab + fcc_stems(),
                              [f"results/timing/rusage/stability/{s}.tsv" for s in stab]
-                             + [f"results/timing/rusage/voronoi/{s}.tsv" for s in fcc_stems()],
+                             + [f"results/timing/rusage/stability/{s}.{m}.tsv" for s in fcc_stems()
+                                for m in ("voronoi", "voropp")],
                              seeds=f"LS and JT from base seed {config['seed']} and each run's name; lattice jitter"
                                    f" seed {ST['fcc']['seed']}"),
     }

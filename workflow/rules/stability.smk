@@ -52,6 +52,7 @@ rule fcc_voropp:
     output:
         vol="results/stability/fcc/c{cells}/eps{eps}.voropp.txt",
         sums="results/sha256/stability/fcc/c{cells}/eps{eps}.voropp.sha256",
+        rusage="results/timing/rusage/stability/fcc/c{cells}/eps{eps}.voropp.tsv",
     log:
         "results/logs/stability/fcc/c{cells}/eps{eps}.voropp.log",
     wildcard_constraints:
@@ -60,7 +61,7 @@ rule fcc_voropp:
         job=JOB,
         voropp="workflow/scripts/voropp.sh",
     shell:
-        "{params.job} --check {input.sums} --seal {output.sums} --sealed {output.vol} --"
+        "{params.job} --check {input.sums} --rusage {output.rusage} --seal {output.sums} --sealed {output.vol} --"
         " {params.voropp} {input.txt} \"$(cat {input.side})\" {output.vol} 2> {log}"
 
 
@@ -97,6 +98,7 @@ rule fcc_voronoi:
         txt="results/stability/fcc/c{cells}/eps{eps}.volumes.txt",
         sums="results/sha256/stability/fcc/c{cells}/eps{eps}.voronoi.sha256",
         timing="results/timing/stability/fcc/c{cells}/eps{eps}.voronoi.json",
+        rusage="results/timing/rusage/stability/fcc/c{cells}/eps{eps}.voronoi.tsv",
     log:
         "results/logs/stability/fcc/c{cells}/eps{eps}.voronoi.log",
     wildcard_constraints:
@@ -110,7 +112,7 @@ rule fcc_voronoi:
     shell:
         "(rm -f {params.h5}"
         " && {params.job} --check {input.sums} --allow-failure {output.status} --stdout {output.json}"
-        " --timing {output.timing} --"
+        " --timing {output.timing} --rusage {output.rusage} --"
         " {input.granpack} voronoi {input.h5} --out {params.h5} --json"
         " && if [ -e {params.h5} ]; then {params.dump} {params.h5} {params.dataset} {output.txt};"
         " else : > {output.txt}; fi"
