@@ -14,11 +14,13 @@ cp -r "$root/tests/paper/fixtures/results" "$root/tests/paper/fixtures/figures" 
 /usr/bin/python3 "$root/workflow/scripts/paper_claims.py" --points "$tree/results/tables/points.tsv" \
   --global "$tree/results/tables/global.tsv" --cutoffs "$tree/figures/fig_cutoffs.tsv" \
   --out-dir "$tree/results/paper/claims"
-# The tables as workflow/rules/paper.smk (PAPER_TABLES) prints them.
+# The tables as workflow/rules/paper_common.smk (PAPER_TABLES) prints them: keep the options the same.
 /usr/bin/python3 "$root/workflow/scripts/paper_table.py" "$tree/results/tables/stability.tsv" \
-  "$tree/results/paper/stability-table.tex" --label tab:stability --caption-macro stabilitycaption
+  "$tree/results/paper/stability-table.tex" --label tab:stability --caption-macro stabilitycaption \
+  --widths 1.1,1.3,2.4,0.75,1.6
 /usr/bin/python3 "$root/workflow/scripts/paper_table.py" "$tree/results/tables/precision.tsv" \
   "$tree/results/paper/precision-table.tex" --label tab:precision --caption-macro precisioncaption \
-  --columns figure,quantity,relative,target,worst,worst_point,replicates,replicates_needed,met --digits 3
+  --columns figure,quantity,relative,target,worst,worst_point,replicates,replicates_needed,met --digits 3 \
+  --widths 1.1,1.2,0.9,0.7,0.7,1.4,1.15,1.15,0.5
 "$root/tests/paper/fixture_figures.sh" "$tree"
 make -s -C "$tree/paper"

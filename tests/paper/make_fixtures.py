@@ -157,7 +157,8 @@ def main():
 def write_numbers(path):
     """The workflow's numbers.tex (its \\newcommand format), profile marked synthetic."""
     macros = dict(gpProfile="synthetic-fixture", gpStaticN="1000", gpJammedRates="15", gpJammedReplicates="1", gpArrestedReplicates="1",
-                  gpJtN="1000", gpJtPackings="8", gpPoissonN="100000", gpPoissonSamples="1", gpGlobalRuns="200")
+                  gpJtN="1000", gpJtPackings="8", gpPoissonN="100000", gpPoissonSamples="1", gpGlobalRuns="200",
+                  gpCutoffMin="1.05", gpCutoffMax="1.4")
     with open(path, "w", encoding="utf-8") as f:
         f.write("%" + MARK[1:] + "\n")
         for k, v in macros.items():
@@ -171,6 +172,7 @@ def write_provenance(path):
               "static/jt_contractions": "10^{-2},\\ldots,10^{-5}", "static/arrested_rate": "10^{-3}",
               "global/sizes": "200, 1000, 10^{4}", "global/rates": "500,\\ldots,5\\times10^{-4}",
               "cna/sweep": "1.05,\\ldots,1.4", "finney/margin": "2", "finney/interior": "1000",
+              "finney/grains": "2000", "finney/overlap_percent": "1.0",
               "seed": "0"}
     for f in FIGURES:
         values.update({f"fig/{f}/profile": "synthetic-fixture", f"fig/{f}/sizes": "no packings (synthetic)",

@@ -146,6 +146,29 @@ class ChiSquare(unittest.TestCase):
         self.assertAlmostEqual(p, math.exp(-chi2 / 2), delta=1e-13)
 
 
+class StudentT(unittest.TestCase):
+    def test_known_quantiles(self):
+        # Tabulated two-sided 5% points of Student's t (to the 9 digits given): the tail must be 0.05 to 1e-8.
+        for t, dof in ((12.7062047, 1), (4.30265273, 2), (3.18244631, 3), (2.57058184, 5), (2.22813885, 10)):
+            self.assertAlmostEqual(st.t_two_sided(t, dof), 0.05, delta=1e-8, msg=dof)
+        self.assertAlmostEqual(st.t_two_sided(1.0, 1), 0.5, delta=1e-15)  # Cauchy: P(|T| > 1) = 1/2 exactly
+        self.assertEqual(st.t_two_sided(0.0, 4), 1.0)
+        # The normal z of equal tail probability: 1.959963984540054 for 5% (to the 16 digits of the table).
+        self.assertAlmostEqual(st.normal_z(0.05), 1.959963984540054, delta=1e-12)
+        self.assertAlmostEqual(st.normal_z(st.t_two_sided(4.30265273, 2)), 1.959963984540054, delta=1e-6)
+
+    def test_replicate_mean(self):
+        # The bootstrap over n values gives sqrt((n-1)/n) times the usual s/sqrt(n): undone, with n-1 dof.
+        row = {"k": 5.7, "k_se": 0.05, "replicates": 2.0, "se_method": "bootstrap over 2 replicate packings"}
+        value, se, dof = pc.replicate_mean(row, "k")
+        self.assertEqual((value, dof), (5.7, 1))
+        self.assertAlmostEqual(se, 0.05 * math.sqrt(2), delta=1e-15)
+        row.update(se_method="SYNTHETIC")
+        self.assertEqual(pc.replicate_mean(row, "k"), (5.7, 0.05, 1))
+        row.update(replicates=1.0)
+        self.assertEqual(pc.replicate_mean(row, "k"), (5.7, 0.05, None))
+
+
 class Verdicts(unittest.TestCase):
     def fit(self, location, jump, jump_se, ci=None):
         return {"location": location, "jump": jump, "jump_se": jump_se, "slope_change": 0.0,
@@ -223,6 +246,82 @@ class Fixtures(unittest.TestCase):
             self.assertEqual(res[cid].verdict, pc.NOT, cid)
             self.assertIn("2 above the claimed interval", res[cid].reason, cid)
         self.assertEqual(res["delta_rlp"].verdict, pc.REPRODUCED)
+
+    def rewrite(self, d, name, change):
+        """Copy the fixtures into d with the rows of table `name` changed (change(row) -> row or None)."""
+        paths = copy_fixtures(d)
+        rows = read_table(FIXTURES[name])
+        header = list(rows[0].keys())
+        with open(paths[name], "w") as out:
+            out.write("\t".join(header) + "\n")
+            for r in rows:
+                r = change(r)
+                if r is not None:
+                    out.write("\t".join(r[h] for h in header) + "\n")
+        return paths
+
+    def test_cutoffs_apply_the_delta_rule_with_its_sides(self):
+        # Without packings below RLP the Delta claim cannot be tested, and neither can it at any cutoff (it used
+        # to be judged at each cutoff without that check, contradicting the Delta claim's own verdict).
+        def above_rlp(r):
+            return r if r["status"] != "ok" or r["series"] == "poisson" or float(r["rho"]) >= 0.50 else None
+        with tempfile.TemporaryDirectory() as d:
+            paths = self.rewrite(d, "points", above_rlp)
+            rows = read_table(FIXTURES["cutoffs"])
+            header = list(rows[0].keys())
+            with open(paths["cutoffs"], "w") as out:
+                out.write("\t".join(header) + "\n")
+                for r in rows:
+                    if r["status"] != "ok" or float(r["rho"]) >= 0.50:
+                        out.write("\t".join(r[h] for h in header) + "\n")
+            res = {r.id: r for r in pc.evaluate(pc.Data(paths))}
+        for cid in ("delta_rlp", "cutoffs"):
+            self.assertEqual(res[cid].verdict, pc.NOT, cid)
+            self.assertFalse(res[cid].testable, cid)
+            self.assertTrue(res[cid].reproduced.startswith("not testable"), cid)
+        self.assertTrue(res["delta_rcp"].testable)
+        self.assertTrue(self.results["cutoffs"].testable)
+
+    def test_kauzmann_bound_above_the_crystal_says_nothing(self):
+        # chi of the dense branch falling so slowly that its zero lies beyond 0.7405: the verdict is "not".
+        def shallow(r):
+            if r["status"] == "ok" and r["series"] in ("ls_jammed", "jt") and float(r["rho"]) >= pc.DENSE_FROM:
+                r["chi_moment"] = f"{0.05 * (0.9 - float(r['rho'])):.8f}"
+            return r
+        with tempfile.TemporaryDirectory() as d:
+            res = {r.id: r for r in pc.evaluate(pc.Data(self.rewrite(d, "points", shallow)))}
+        k = res["kauzmann"]
+        self.assertAlmostEqual(float(k.numbers["estimate"]), 0.9, delta=0.01)
+        self.assertEqual(k.verdict, pc.NOT)
+        self.assertIn("crystal", k.reason)
+
+    def test_poisson_with_two_replicates_uses_student_t(self):
+        # k = 5.753 from two replicates whose bootstrap se is 0.038 (this project's smoke run): t = 3.1 with one
+        # degree of freedom is as likely as z = 1.3, which agrees; the naive z = 4.4 would have said "not".
+        def two(r):
+            if r["series"] == "poisson":
+                r.update(k_moment="5.7525", k_moment_se="0.0379", replicates="2",
+                         se_method="bootstrap over 2 replicate packings")
+            return r
+        with tempfile.TemporaryDirectory() as d:
+            res = {r.id: r for r in pc.evaluate(pc.Data(self.rewrite(d, "points", two)))}
+        self.assertEqual(res["k_poisson"].verdict, pc.REPRODUCED)
+        self.assertEqual(res["k_poisson"].numbers["z"], "1.3")
+
+    def test_untestable_claims_are_counted(self):
+        with tempfile.TemporaryDirectory() as d:
+            paths = self.rewrite(d, "points", lambda r: r if r["status"] != "ok" or float(r["rho"]) <= 0.672
+                                 else None)
+            data = pc.Data(paths)
+            results = pc.evaluate(data)
+            pc.write_macros(results, os.path.join(d, "m.tex"), data)
+            with open(os.path.join(d, "m.tex"), encoding="utf-8") as f:
+                macros = f.read()
+        untestable = sum(not r.testable for r in results)
+        self.assertGreaterEqual(untestable, 5)  # the five RCP changes (test above)
+        self.assertIn(f"\\gpset{{claims/count/untestable}}{{{untestable}}}", macros)
+        self.assertIn("\\gpset{data/jt/rho_max}{0.670}", macros)
+        self.assertIn("\\gpset{data/simulated/beyond_rcp}{", macros)
 
     def test_missing_column_is_an_error(self):
         with tempfile.TemporaryDirectory() as d:

@@ -35,8 +35,9 @@ class Provenance(unittest.TestCase):
         record("results/timing/rusage/ls/n2000/g500/r1.tsv", 1.25, 0.25)
         record("results/timing/rusage/voronoi/ls/n2000/g500/r1.tsv", 0.5, 0.0)
         record("results/timing/rusage/exp/finney1970.tsv", 100.0, 20.0)
-        write("results/tables/packings.tsv", "# t\nseries\tpoint\tcells\nexperiment\tfinney1970\t1219\n"
-                                             "ls_jammed\t500\t2000\n")
+        write("results/tables/packings.tsv", "# t\nseries\tpoint\tn\tcells\tmin_distance\n"
+                                             "experiment\tfinney1970\t4021\t1219\t0.98277\n"
+                                             "ls_jammed\t500\t2000\t2000\t1\n")
         digest = hashlib.sha256(open("results/tables/packings.tsv", "rb").read()).hexdigest()
         write("results/sha256/tables/packings.sha256", f"{digest}  results/tables/packings.tsv\n")
         self.spec = dict(profile="default", seed=2008, values={}, lists={"global/sizes": [200, 500, 1000, 10000]},
@@ -59,6 +60,8 @@ class Provenance(unittest.TestCase):
         self.assertEqual(m["fig/fig4_k/sizes"], "2 packings ($N=2000$; Finney (1970))")
         self.assertEqual(m["fig/fig4_k/seeds"], "from base seed 2008 and each packing's name")
         self.assertEqual(m["finney/interior"], "1219")
+        self.assertEqual(m["finney/grains"], "4021")
+        self.assertEqual(m["finney/overlap_percent"], "1.7")  # 1 - 0.98277 = 1.723%
         self.assertEqual(m["global/sizes"], "200,\\ 500,\\ 1000,\\ 10^{4}")
         self.assertEqual(m["run/packings"], "2")
 
@@ -91,11 +94,16 @@ class Table(unittest.TestCase):
     def test_every_cell_escaped(self):
         with tempfile.TemporaryDirectory() as d:
             src, out = os.path.join(d, "t.tsv"), os.path.join(d, "t.tex")
-            write(src, "# title\nmethod\tmeasured\nvoro++ 0.4.6\t32 of 4000 cells_wrong (0.8%)\n")
+            write(src, "# title\nmethod\tmeasured\nvoro++ 0.4.6\t32 of 4000 cells_wrong (0.8%)\n"
+                       "granpack --max-pressure\t|dV|/V > 1e-9\n")
             subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_table.py"), src, out, "--label", "tab:x",
                             "--caption-macro", "xcaption"], check=True)
             text = open(out).read()
-            self.assertIn("voro++ 0.4.6 & 32 of 4000 cells\\_wrong (0.8\\%) \\\\\n", text)
+            # Escaped, and breakable after the underscore (narrow columns).
+            self.assertIn("voro++ 0.4.6 & 32 of 4000 cells\\_\\allowbreak{}wrong (0.8\\%) \\\\\n", text)
+            # Two hyphens stay two (not an en dash); <, > and | exist in the text font only as commands.
+            self.assertIn("granpack -{}-max-pressure & \\textbar{}dV\\textbar{}/\\allowbreak{}V \\textgreater{} 1e-9",
+                          text)
             self.assertIn("\\caption{\\xcaption}\\label{tab:x}", text)
             # Chosen columns, numbers at 3 significant digits, integers and text kept, NaN as n/a.
             write(src, "figure\tworst\treplicates\textra\nfig4_k\t0.0123456789012345\t40\tx\nfig7\tNaN\t3\ty\n")
@@ -103,9 +111,21 @@ class Table(unittest.TestCase):
                             "--caption-macro", "x", "--columns", "figure,worst,replicates", "--digits", "3"],
                            check=True)
             text = open(out).read()
-            self.assertIn("fig4\\_k & 0.0123 & 40 \\\\\n", text)
+            self.assertIn("fig4\\_\\allowbreak{}k & 0.0123 & 40 \\\\\n", text)
             self.assertIn("fig7 & n/a & 3 \\\\\n", text)
             self.assertNotIn("extra", text)
+            # Equal widths by default; --widths shares the line in the given proportions.
+            self.assertEqual(text.count("*333/1000"), 3)
+            subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_table.py"), src, out, "--label", "t",
+                            "--caption-macro", "x", "--columns", "figure,worst,replicates", "--widths", "2,1,1"],
+                           check=True)
+            self.assertIn("*500/1000\\relax}>{\\raggedright\\arraybackslash}p{\\dimexpr(\\linewidth-4\\tabcolsep)*250",
+                          open(out).read())
+            r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_table.py"), src, out, "--label", "t",
+                                "--caption-macro", "x", "--columns", "figure,worst", "--widths", "1,2,3"],
+                               capture_output=True, text=True)
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("--widths", r.stderr)
             r = subprocess.run([sys.executable, os.path.join(SCRIPTS, "paper_table.py"), src, out, "--label", "t",
                                 "--caption-macro", "x", "--columns", "figure,absent"], capture_output=True, text=True)
             self.assertNotEqual(r.returncode, 0)

@@ -24,6 +24,8 @@ rule paper_claims:
         **{"global": "results/tables/global.tsv"},
         cutoffs="figures/fig_cutoffs.tsv",
         sums=[sums("tables", "points"), sums("tables", "global"), sums("figures", "fig_cutoffs")],
+        # A shell rule: snakemake reruns it on a changed estimator or verdict rule only if the code is an input.
+        code=[f"workflow/scripts/{m}.py" for m in ("paper_claims", "paper_stats", "paper_latex", "paper_tsv")],
     output:
         PAPER_CLAIMS,
         sidecar=sums("paper", "claims"),
@@ -35,7 +37,7 @@ rule paper_claims:
         sealed=" ".join(PAPER_CLAIMS),
     shell:
         "(workflow/scripts/sums.sh check {input.sums}"
-        " && {params.python} workflow/scripts/paper_claims.py --points {input.points} --global {input.global}"
+        " && {params.python} {input.code[0]} --points {input.points} --global {input.global}"
         " --cutoffs {input.cutoffs} --out-dir {params.out}"
         " && workflow/scripts/sums.sh seal {output.sidecar} {params.sealed}) 2> {log}"
 
@@ -45,6 +47,7 @@ rule paper_table:
     input:
         table="results/tables/{name}.tsv",
         sums=sums("tables", "{name}"),
+        code=[f"workflow/scripts/{m}.py" for m in ("paper_table", "paper_latex", "paper_tsv")],
     output:
         tex="results/paper/{name}-table.tex",
         sidecar=sums("paper", "{name}-table"),
@@ -59,7 +62,7 @@ rule paper_table:
         options=lambda w: PAPER_TABLES[w.name]["options"],
     shell:
         "(workflow/scripts/sums.sh check {input.sums}"
-        " && {params.python} workflow/scripts/paper_table.py {input.table} {output.tex}"
+        " && {params.python} {input.code[0]} {input.table} {output.tex}"
         " --label {params.label} --caption-macro {params.caption} {params.options}"
         " && workflow/scripts/sums.sh seal {output.sidecar} {output.tex}) 2> {log}"
 

@@ -22,10 +22,10 @@ PAPER_CLAIMS = ["results/paper/claims/claims.tsv", "results/paper/claims/table.t
 # The workflow's tables the paper prints whole (paper_table.py: every row, escaped; columns and digits chosen
 # only for width). Caption macros are defined in the paper's sources.
 PAPER_TABLES = {
-    "stability": dict(label="tab:stability", caption="stabilitycaption", options=""),
+    "stability": dict(label="tab:stability", caption="stabilitycaption", options="--widths 1.1,1.3,2.4,0.75,1.6"),
     "precision": dict(label="tab:precision", caption="precisioncaption",
                       options="--columns figure,quantity,relative,target,worst,worst_point,replicates,"
-                              "replicates_needed,met --digits 3"),
+                              "replicates_needed,met --digits 3 --widths 1.1,1.2,0.9,0.7,0.7,1.4,1.15,1.15,0.5"),
 }
 
 

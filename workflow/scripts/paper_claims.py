@@ -55,6 +55,7 @@ SHARE_PARTLY = 0.5            # ... for "partly"
 KAUZMANN = (0.65, 0.67)       # "rho_K ~ 0.66"
 DENSE_FROM = 0.60             # the dense branch whose compactivity is extrapolated to zero
 EXPERIMENT_Z = 3.0            # an experiment lies on the simulated curve within this many combined errors
+FCC = 0.7405                  # pi/sqrt(18): no packing of equal spheres is denser, so no bound above it says anything
 
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not"
 
@@ -96,10 +97,31 @@ def _header(path):
 
 
 class Result:
-    def __init__(self, cid, group, claim, original, verdict, reproduced, method, reason, numbers=None):
+    """One row of the claims table. `testable` is False when the run lacks the data the test needs (too few
+    points, none beyond a transition): the verdict is then "not", and the paper counts these apart."""
+
+    def __init__(self, cid, group, claim, original, verdict, reproduced, method, reason, numbers=None,
+                 testable=True):
         self.id, self.group, self.claim, self.original = cid, group, claim, original
         self.verdict, self.reproduced, self.method, self.reason = verdict, reproduced, method, reason
         self.numbers = numbers or {}
+        self.testable = testable
+
+
+def untestable(cid, group, original, method, short, reason, numbers=None):
+    """A claim this run cannot test for want of data: verdict "not", with what is missing."""
+    return Result(cid, group, None, original, NOT, f"not testable: {short}", method, reason, numbers,
+                  testable=False)
+
+
+def sides(curve, claimed):
+    """Points of a curve below and above a claimed interval: a change there can only be located with at least
+    MIN_SIDE on each side."""
+    return sum(x < claimed[0] for x in curve.xs()), sum(x > claimed[1] for x in curve.xs())
+
+
+def packings(count):
+    return f"{count} packing{'' if count == 1 else 's'}"
 
 
 # ---------------------------------------------------------------- verdict rules
@@ -163,12 +185,11 @@ def transition(data, cid, group, column, label, claimed, window, original, sign=
     curve = data.curve("points", column, window=window)
     method = f"two-line fit of {label}, $\\rho\\in[{window[0]:.2f},{min(window[1], 0.74):.2f}]$"
     # A change can only be located where the run has packings on both sides of the claimed interval.
-    below = sum(x < claimed[0] for x in curve.xs())
-    above = sum(x > claimed[1] for x in curve.xs())
+    below, above = sides(curve, claimed)
     if below < MIN_SIDE or above < MIN_SIDE:
-        return Result(cid, group, None, original, NOT, "not testable: too few points", method,
-                      f"{below} packings below and {above} above the claimed interval in the window; the test "
-                      f"needs {MIN_SIDE} on each side", {"points": len(curve)})
+        return untestable(cid, group, original, method, f"{below} below, {above} above",
+                          f"{packings(below)} below and {above} above the claimed interval in the window; the "
+                          f"test needs {MIN_SIDE} on each side", {"points": len(curve)})
     fit = st.breakpoint(curve, MIN_SIDE, REACH)
     verdict = verdict_location(fit, claimed, sign)
     z, direction = change_z(fit)
@@ -194,22 +215,48 @@ def claim_k_poisson(data):
     rows = [r for r in data.rows("points") if r["series"] == "poisson" and r["k_moment"] is not None]
     method = "moment $k$ of Poisson points against Gilbert's value"
     if not rows:
-        return Result("k_poisson", "voronoi", None, "$5.586$", NOT, "no Poisson rows", method,
-                      "points.tsv has no series=poisson row")
+        return untestable("k_poisson", "voronoi", "$5.586$", method, "no Poisson points",
+                          "points.tsv has no series=poisson row")
     vals = [(r["k_moment"], r["k_moment_se"]) for r in rows]
+    dof = None
     if len(vals) == 1:
-        k, se = vals[0]
+        k, se, dof = replicate_mean(rows[0], "k_moment")
     else:
         c = st.consistency(vals)
         k, se = (c[0], 1 / math.sqrt(sum(1 / s ** 2 for _, s in vals))) if c else (vals[0][0], vals[0][1])
-    z = (k - POISSON_K) / se if se else None
+    t = (k - POISSON_K) / se if se else None
+    # A mean over a few replicates is t-distributed: its |t| is turned into the normal z of equal probability,
+    # so that the thresholds Z_AGREE and Z_NEAR keep their meaning at any number of replicates.
+    z = None if t is None else t if dof is None else math.copysign(st.normal_z(st.t_two_sided(t, dof)), t)
     verdict = verdict_value(z, (k - POISSON_K) / POISSON_K, 0.01)
     mle = [(r["k_mle"], r["k_mle_se"]) for r in rows if r["k_mle"] is not None]
     numbers = {"k": tex.value_pm(k, se), "z": tex.number(z, 1) if z is not None else "n/a"}
     if mle:
         numbers["k_mle"] = tex.value_pm(*mle[0])
+    if t is None:
+        reason = "no standard error"
+    elif dof is None:
+        reason = f"z = {z:.2f}"
+    else:
+        reason = f"t = {t:.2f} with {dof} degree(s) of freedom, as likely as normal z = {z:.2f}"
     return Result("k_poisson", "voronoi", None, "$5.586$", verdict, f"${tex.value_pm(k, se)}$", method,
-                  f"z = {z:.2f}" if z is not None else "no standard error", numbers)
+                  reason, numbers)
+
+
+def replicate_mean(row, column):
+    """A point's mean, its standard error and the degrees of freedom of that error (None: treat as normal).
+
+    The workflow's bootstrap over n replicate packings resamples the n values themselves, so its standard error
+    is sqrt((n - 1) / n) times the usual s / sqrt(n); the usual one, with n - 1 degrees of freedom, is returned.
+    """
+    value, se, n = row[column], row[column + "_se"], row.get("replicates")
+    method = row.get("se_method") or ""
+    if se is None or n is None or n < 2:
+        return value, se, None
+    n = int(n)
+    if method.startswith("bootstrap over"):
+        se *= math.sqrt(n / (n - 1))
+    return value, se, n - 1
 
 
 def claim_k_linear(data):
@@ -217,8 +264,8 @@ def claim_k_linear(data):
     line = st.weighted_line(curve)
     method = "weighted line of $k$ for Poisson points and arrested LS packings, $\\rho\\le0.555$"
     if line is None:
-        return Result("k_linear", "voronoi", None, "rises linearly", NOT, "too few points", method,
-                      f"{len(curve)} points")
+        return untestable("k_linear", "voronoi", "rises linearly", method, f"{len(curve)} points",
+                          f"{len(curve)} points; a line needs 3")
     z = line["slope"] / line["slope_se"]
     rising = line["slope"] > 0 and z >= SHARP_Z
     verdict = REPRODUCED if rising and line["r2"] >= LINEAR_R2 else PARTLY if rising else NOT
@@ -234,8 +281,8 @@ def claim_k_jammed_range(data):
     rows = [r for r in data.rows("points") if r["series"] == "ls_jammed" and r["k_moment"] is not None]
     method = f"share of jammed LS points with $k$ within $2\\sigma$ of $[{JAMMED_K[0]:g},{JAMMED_K[1]:g}]$"
     if not rows:
-        return Result("k_jammed_range", "voronoi", None, "$11$--$15$", NOT, "no jammed packings", method,
-                      "no ls_jammed rows")
+        return untestable("k_jammed_range", "voronoi", "$11$--$15$", method, "no jammed packings",
+                          "no ls_jammed rows")
     inside = 0
     for r in rows:
         se = r["k_moment_se"] or 0.0
@@ -255,8 +302,8 @@ def claim_chi_trend(data):
     line = st.weighted_line(curve)
     method = "weighted line of $\\chi$ (all simulated series), $\\rho\\ge0.1$"
     if line is None:
-        return Result("chi_trend", "compactivity", None, "decreasing", NOT, "too few points", method,
-                      f"{len(curve)} points")
+        return untestable("chi_trend", "compactivity", "decreasing", method, f"{len(curve)} points",
+                          f"{len(curve)} points; a line needs 3")
     z = line["slope"] / line["slope_se"]
     verdict = REPRODUCED if z <= -SHARP_Z else PARTLY if line["slope"] < 0 else NOT
     reproduced = f"slope ${tex.value_pm(line['slope'], line['slope_se'])}$"
@@ -278,17 +325,23 @@ def claim_kauzmann(data):
 
     est = zero(curve)
     sig = st.error_bars(curve, 2)
-    if est is None or sig is None:
+    if sig is None:
+        return untestable("kauzmann", "compactivity", original, method, f"{len(curve)} dense points",
+                          f"{len(curve)} dense points; a line with a residual needs 3")
+    if est is None:
         return Result("kauzmann", "compactivity", None, original, NOT, "no decreasing dense branch", method,
-                      f"{len(curve)} dense points; a falling line is needed")
+                      f"{len(curve)} dense points; their compactivity does not fall")
     draws = st.monte_carlo(curve, zero, sig)
     lo, hi = st.percentile(draws, 2.5), st.percentile(draws, 97.5)
     overlaps = lo <= KAUZMANN[1] and hi >= KAUZMANN[0]
+    # A bound above the crystal's density constrains nothing: no packing of equal spheres gets there.
     verdict = REPRODUCED if KAUZMANN[0] <= est <= KAUZMANN[1] else \
-        PARTLY if est > RCP[1] or overlaps else NOT
+        NOT if est > FCC else PARTLY if est > RCP[1] or overlaps else NOT
     reproduced = f"${tex.number(est, 3)}$ ${tex.interval(lo, hi, 3)}$"
-    return Result("kauzmann", "compactivity", None, original, verdict, reproduced, method,
-                  f"{len(curve)} points; {len(draws)} of {st.DRAWS} draws had a falling line",
+    reason = f"{len(curve)} points; {len(draws)} of {st.DRAWS} draws had a falling line"
+    if est > FCC:
+        reason += f"; the bound lies above the crystal's {FCC}, so it says nothing"
+    return Result("kauzmann", "compactivity", None, original, verdict, reproduced, method, reason,
                   {"estimate": tex.number(est, 3), "ci_lo": tex.number(lo, 3), "ci_hi": tex.number(hi, 3),
                    "points": len(curve)})
 
@@ -316,8 +369,8 @@ def claim_collapse(data):
     ns = sorted({int(r["n"]) for r in rows})
     original = "collapse, $N=200$--$10^4$"
     if tested == 0:
-        return Result("collapse", "global", None, original, NOT, "fewer than two sizes per rate", method,
-                      f"sizes present: {ns}")
+        return untestable("collapse", "global", original, method, "fewer than two sizes per rate",
+                          f"sizes present: {ns}")
     verdict = verdict_share(passed, tested)
     reproduced = f"{passed}/{tested} rates, $N={ns[0]}$--${tex.scientific(ns[-1])}$"
     return Result("collapse", "global", None, original, verdict, reproduced, method,
@@ -351,6 +404,10 @@ def claim_sigma1_differs(data):
     away = [p for p in ratio.points if not RCP[0] <= p[0] <= RCP[1]]
     tested = [p for p in away if p[2]]
     differs = sum(abs(p[1] / p[2]) >= SHARP_Z for p in tested)
+    if not tested:
+        return untestable("sigma1_differs", "global", "$\\sigma_1\\neq\\sigma_v$", method, "no comparable points",
+                          "no global point away from RCP inside the local curve's range",
+                          {"differ": 0, "tested": 0, "n": tex.scientific(n)})
     verdict = verdict_share(differs, len(tested))
     reproduced = f"{differs}/{len(tested)} points differ" if tested else "no comparable points"
     return Result("sigma1_differs", "global", None, "$\\sigma_1\\neq\\sigma_v$", verdict, reproduced, method,
@@ -376,6 +433,10 @@ def claim_chi_coincide(data):
             return Result("chi_coincide_rcp", "global", None, original, PARTLY, "no crossing; equal at "
                           f"$\\rho={tex.number(closest[0], 3)}$", method,
                           "no sign change, but the point nearest RCP agrees within Z_AGREE", {"points": len(ratio)})
+        if len(ratio) < 2:
+            return untestable("chi_coincide_rcp", "global", original, method, f"{len(ratio)} comparable points",
+                              f"{len(ratio)} global points inside the local curve's range; a crossing needs 2",
+                              {"points": len(ratio)})
         return Result("chi_coincide_rcp", "global", None, original, NOT, "no crossing", method,
                       f"{len(ratio)} comparable points, no sign change", {"points": len(ratio)})
     numbers = {"estimate": tex.number(est, 3), "points": len(ratio)}
@@ -400,7 +461,8 @@ def claim_kglob_peak(data):
     method = f"maximum of the global $k$ against $\\rho$, $N={tex.scientific(n)}$"
     original = "peak at $\\approx0.645$"
     if len(curve) < 3:
-        return Result("kglob_peak", "global", None, original, NOT, "too few points", method, f"{len(curve)} points")
+        return untestable("kglob_peak", "global", original, method, f"{len(curve)} points",
+                          f"{len(curve)} growth rates at N={n:g}; a maximum needs 3")
 
     def argmax(c):
         return max(c.points, key=lambda p: p[1])[0]
@@ -429,8 +491,15 @@ def claim_cutoffs(data):
     method = "the $\\Delta$ RLP rule at each cutoff"
     passed = 0
     locations = []
+    short = []
     for c in cutoffs:
         curve = data.curve("cutoffs", "delta", window=WINDOW_RLP, where=lambda r, c=c: r["cutoff"] == c)
+        # The same test as the Delta claim at RLP (transition()), sides included: a cutoff whose curve lacks
+        # points on either side of RLP cannot pass, and when none has them the claim is not testable.
+        below, above = sides(curve, RLP)
+        if below < MIN_SIDE or above < MIN_SIDE:
+            short.append(f"{c:g} ({below} below, {above} above)")
+            continue
         fit = st.breakpoint(curve, MIN_SIDE, REACH)
         v = verdict_location(fit, RLP)
         passed += v == REPRODUCED
@@ -438,14 +507,20 @@ def claim_cutoffs(data):
             locations.append(fit["location"])
     original = "cutoffs $1.05$--$1.4$"
     if not cutoffs:
-        return Result("cutoffs", "geometry", None, original, NOT, "no cutoff sweep", method, "empty table")
+        return untestable("cutoffs", "geometry", original, method, "no cutoff sweep", "empty table")
+    numbers = {"passed": passed, "tested": len(cutoffs), "min": tex.number(cutoffs[0], 2),
+               "max": tex.number(cutoffs[-1], 2)}
+    if len(short) == len(cutoffs):
+        return untestable("cutoffs", "geometry", original, method, "too few points at every cutoff",
+                          f"the test needs {MIN_SIDE} packings on each side of RLP; cutoffs: {'; '.join(short)}",
+                          numbers)
     verdict = verdict_share(passed, len(cutoffs))
     span = f", breaks ${tex.number(min(locations), 3)}$--${tex.number(max(locations), 3)}$" if locations else ""
     reproduced = f"{passed}/{len(cutoffs)} cutoffs{span}"
-    return Result("cutoffs", "geometry", None, original, verdict, reproduced, method,
-                  f"cutoffs {', '.join(f'{c:g}' for c in cutoffs)}; {passed} reproduce the RLP break of Delta",
-                  {"passed": passed, "tested": len(cutoffs), "min": tex.number(cutoffs[0], 2),
-                   "max": tex.number(cutoffs[-1], 2)})
+    reason = f"cutoffs {', '.join(f'{c:g}' for c in cutoffs)}; {passed} reproduce the RLP break of Delta"
+    if short:
+        reason += f"; too few points at {'; '.join(short)}"
+    return Result("cutoffs", "geometry", None, original, verdict, reproduced, method, reason, numbers)
 
 
 def claim_experiments(data, cid, columns, label):
@@ -453,7 +528,7 @@ def claim_experiments(data, cid, columns, label):
     exp = [r for r in data.rows("points") if r["series"] == "experiment"]
     samples = sorted({r["label"] for r in exp})
     method = f"{label} of each experiment against the jammed LS curve at its $\\rho$, $|z|\\le{EXPERIMENT_Z:g}$"
-    original = "experiments on the simulated curve"
+    original = "agree at equal $\\rho$"
     checks = agree = 0
     worst = None
     for r in exp:
@@ -471,8 +546,8 @@ def claim_experiments(data, cid, columns, label):
             agree += abs(z) <= EXPERIMENT_Z
             worst = z if worst is None or abs(z) > abs(worst) else worst
     if checks == 0:
-        return Result(cid, "experiment", None, original, NOT, "no comparable experiment", method,
-                      f"samples: {', '.join(samples) or 'none'}; none inside the jammed LS range")
+        return untestable(cid, "experiment", original, method, "no comparable experiment",
+                          f"samples: {', '.join(samples) or 'none'}; none inside the jammed LS range")
     verdict = verdict_share(agree, checks)
     reproduced = f"{agree}/{checks} agree (samples: {tex.escape(', '.join(samples))})"
     return Result(cid, "experiment", None, original, verdict, reproduced, method,
@@ -570,8 +645,25 @@ def write_table(results, path):
     tex.write_atomic(path, "".join(out))
 
 
-def write_macros(results, path):
+def data_macros(data, m):
+    """What the text says about the run's own points: the range of each simulated series and how many of its
+    points lie beyond RCP, so that no sentence asserts a coverage the run does not have."""
+    rows = [r for r in data.rows("points") if r["rho"] is not None]
+    for series in SIMULATED:
+        rhos = sorted(r["rho"] for r in rows if r["series"] == series)
+        m.set(f"data/{series}/points", len(rhos))
+        m.set(f"data/{series}/rho_min", tex.number(rhos[0], 3) if rhos else "n/a")
+        m.set(f"data/{series}/rho_max", tex.number(rhos[-1], 3) if rhos else "n/a")
+        m.set(f"data/{series}/beyond_rcp", sum(x > RCP[1] for x in rhos))
+    m.set("data/simulated/beyond_rcp", sum(r["series"] in SIMULATED and r["rho"] > RCP[1] for r in rows))
+    poisson = [r["rho"] for r in rows if r["series"] == "poisson"]
+    m.set("data/poisson/rho", tex.scientific(poisson[0], 1) if poisson else "n/a")
+
+
+def write_macros(results, path, data=None):
     m = tex.Macros("workflow/scripts/paper_claims.py")
+    if data is not None:
+        data_macros(data, m)
     counts = {REPRODUCED: 0, PARTLY: 0, NOT: 0}
     for i, r in enumerate(results, 1):
         counts[r.verdict] += 1
@@ -583,13 +675,16 @@ def write_macros(results, path):
     m.set("claims/total", len(results))
     for k, v in counts.items():
         m.set(f"claims/count/{k}", v)
+    m.set("claims/count/untestable", sum(not r.testable for r in results))
+    m.set("claims/count/tested_not", sum(r.testable and r.verdict == NOT for r in results))
     rules = {"rlp_lo": RLP[0], "rlp_hi": RLP[1], "rlp_pp_lo": RLP_P2P4[0], "rlp_pp_hi": RLP_P2P4[1],
              "rcp_lo": RCP[0], "rcp_hi": RCP[1], "window_rlp_lo": WINDOW_RLP[0], "window_rlp_hi": WINDOW_RLP[1],
              "window_rcp_lo": WINDOW_RCP[0], "min_side": MIN_SIDE, "reach": REACH, "sharp_z": SHARP_Z, "z_agree": Z_AGREE,
              "z_near": Z_NEAR, "linear_r2": LINEAR_R2, "jammed_k_lo": JAMMED_K[0], "jammed_k_hi": JAMMED_K[1],
              "collapse_p": COLLAPSE_P, "share_reproduced": SHARE_REPRODUCED, "share_partly": SHARE_PARTLY,
              "kauzmann_lo": KAUZMANN[0], "kauzmann_hi": KAUZMANN[1], "dense_from": DENSE_FROM,
-             "experiment_z": EXPERIMENT_Z, "draws": st.DRAWS, "seed": st.SEED, "poisson_k": POISSON_K}
+             "experiment_z": EXPERIMENT_Z, "draws": st.DRAWS, "seed": st.SEED, "poisson_k": POISSON_K,
+             "fcc": FCC}
     for k, v in rules.items():
         m.set(f"rules/{k}", f"{v:g}" if isinstance(v, float) else v)
     m.write(path)
@@ -603,12 +698,13 @@ def main():
     ap.add_argument("--out-dir", required=True, help="where claims.tsv, table.tex and macros.tex go")
     a = ap.parse_args()
     try:
-        results = evaluate(Data({"points": a.points, "global": a.global_, "cutoffs": a.cutoffs}))
+        data = Data({"points": a.points, "global": a.global_, "cutoffs": a.cutoffs})
+        results = evaluate(data)
     except TableError as e:
         die(str(e))
     write_tsv(results, os.path.join(a.out_dir, "claims.tsv"))
     write_table(results, os.path.join(a.out_dir, "table.tex"))
-    write_macros(results, os.path.join(a.out_dir, "macros.tex"))
+    write_macros(results, os.path.join(a.out_dir, "macros.tex"), data)
 
 
 if __name__ == "__main__":

@@ -9,11 +9,25 @@ import math
 import os
 
 ESCAPES = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_", "{": r"\{",
-           "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}"}
+           "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
+           # the default (OT1) text font has no <, > or |: they would print as other glyphs
+           "<": r"\textless{}", ">": r"\textgreater{}", "|": r"\textbar{}"}
+# Where a table cell may break a long token (a path, a name with underscores, a key like ls_jammed:0.5).
+BREAKS = set("/_:=")
 
 
-def escape(text):
-    return "".join(ESCAPES.get(c, c) for c in str(text))
+def escape(text, breakable=False):
+    """Text as LaTeX prints it literally: specials escaped, "--" kept two hyphens (not an en dash); with
+    `breakable`, a line may break after / _ : = (long names in narrow table columns)."""
+    text = str(text)
+    out = []
+    for i, c in enumerate(text):
+        out.append(ESCAPES.get(c, c))
+        if c == "-" and text[i + 1:i + 2] == "-":
+            out.append("{}")
+        if breakable and c in BREAKS and i + 1 < len(text):
+            out.append(r"\allowbreak{}")
+    return "".join(out)
 
 
 def decimals_for(se, significant=2):

@@ -12,7 +12,7 @@ standalone for tests:  paper_provenance.py SPEC.json OUT.tex  with the same spec
 Spec: {"profile", "seed", "lists": {key: [numbers]}, "values": {key: text},
        "figures": {id: {"stems": [...], "records": [...], "experiments": [labels], "seeds": text}},
        "packings": results/tables/packings.tsv, "packings_sums": its sha256 sidecar}
-(the packings table gives the number of interior grains of Finney's sample, finney/interior).
+(the packings table gives Finney's sample: its grains, interior grains and closest pair, finney/...).
 """
 import hashlib
 import json
@@ -49,19 +49,24 @@ def grains(stem):
     return None
 
 
-def number_list(values):
+def number_list(values, show=lambda v: tex.scientific(v, significant=3)):
     """A list of numbers for the text: all of them up to five, else the first two, dots and the last."""
-    shown = [tex.scientific(v, significant=3) for v in values]
+    shown = [show(v) for v in values]
     if len(shown) > 5:
         shown = shown[:2] + ["\\ldots"] + shown[-1:]
     return ",\\ ".join(shown)
+
+
+def count_list(values):
+    """Numbers of grains for the text: integers as they are, 10^4 and up with a power of ten."""
+    return number_list(values, lambda n: str(n) if n < 10000 else tex.scientific(n, significant=3))
 
 
 def sizes_text(stems, experiments):
     ns = sorted({n for n in map(grains, stems) if n is not None})
     parts = []
     if ns:
-        parts.append(f"$N={number_list(ns)}$")
+        parts.append(f"$N={count_list(ns)}$")
     parts += [tex.escape(e) for e in experiments]
     count = f"{len(stems)} packing{'s' if len(stems) != 1 else ''}"
     return f"{count} ({'; '.join(parts)})" if parts else count
@@ -77,17 +82,23 @@ def check_sidecar(sidecar):
                     raise TableError(f"{path}: MISMATCH against {sidecar} (changed after it was made)")
 
 
-def interior_grains(packings, sample):
-    """Voronoi cells counted in an experimental sample (its interior grains), or n/a when it is missing."""
-    rows = [r for r in read_table(packings, ("series", "point", "cells")) if r["series"] == "experiment"
-            and r["point"] == sample]
-    return rows[0]["cells"] if rows else "n/a"
+def sample_facts(packings, sample):
+    """An experimental sample as the methods describe it: its grains, the interior grains that get a Voronoi
+    cell, and its largest apparent overlap (1 - closest pair, per cent of d); n/a when it is missing."""
+    rows = [r for r in read_table(packings, ("series", "point", "n", "cells", "min_distance"), ("min_distance",))
+            if r["series"] == "experiment" and r["point"] == sample]
+    if not rows:
+        return {"grains": "n/a", "interior": "n/a", "overlap_percent": "n/a"}
+    r = rows[0]
+    overlap = "n/a" if r["min_distance"] is None else tex.number(100 * max(0.0, 1 - r["min_distance"]), 1)
+    return {"grains": r["n"], "interior": r["cells"], "overlap_percent": overlap}
 
 
 def build(spec):
     m = tex.Macros("workflow/scripts/paper_provenance.py")
     check_sidecar(spec["packings_sums"])
-    m.set("finney/interior", interior_grains(spec["packings"], "finney1970"))
+    for key, value in sample_facts(spec["packings"], "finney1970").items():
+        m.set(f"finney/{key}", value)
     m.set("run/profile", tex.escape(spec["profile"]))
     m.set("seed", spec["seed"])
     for key, values in spec["lists"].items():

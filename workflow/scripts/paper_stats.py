@@ -274,6 +274,46 @@ def chi2_sf(x, dof):
     return h * math.exp(-z + a * math.log(z) - math.lgamma(a))
 
 
+def t_two_sided(t, dof):
+    """P(|T| >= |t|) for Student's T with an integer number of degrees of freedom (Abramowitz & Stegun 26.7.3-4:
+    finite sums in cos(theta), theta = atan(|t| / sqrt(dof)))."""
+    if dof < 1 or dof != int(dof):
+        raise ValueError(f"t_two_sided: dof must be a positive integer, not {dof}")
+    theta = math.atan(abs(t) / math.sqrt(dof))
+    c2 = math.cos(theta) ** 2
+    if dof % 2 == 1:
+        term = total = 0.0
+        if dof > 1:
+            term = total = math.cos(theta)
+            for j in range(3, dof - 1, 2):  # cos + (2/3) cos^3 + (2*4)/(3*5) cos^5 + ... up to cos^(dof-2)
+                term *= c2 * (j - 1) / j
+                total += term
+        inside = 2.0 / math.pi * (theta + math.sin(theta) * total)
+    else:
+        term = total = 1.0
+        for j in range(2, dof - 1, 2):  # 1 + (1/2) cos^2 + (1*3)/(2*4) cos^4 + ... up to cos^(dof-2)
+            term *= c2 * (j - 1) / j
+            total += term
+        inside = math.sin(theta) * total
+    return min(1.0, max(0.0, 1.0 - inside))
+
+
+def normal_z(p):
+    """The |z| of a standard normal with the two-sided tail probability p (bisection on erfc; p in (0, 1])."""
+    if p >= 1.0:
+        return 0.0
+    if p <= 0.0:
+        return math.inf
+    lo, hi = 0.0, 40.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if math.erfc(mid / math.sqrt(2.0)) > p:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
 def consistency(values):
     """Chi^2 test that values (y, se) share one mean: (weighted mean, chi2, dof, p-value), or None."""
     vals = [(y, se) for y, se in values if se is not None and se > 0]
