@@ -183,7 +183,7 @@ def change_z(fit):
 
 def transition(data, cid, group, column, label, claimed, window, original, sign=0):
     curve = data.curve("points", column, window=window)
-    method = f"two-line fit of {label}, $\\rho\\in[{window[0]:.2f},{min(window[1], 0.74):.2f}]$"
+    method = f"two-line fit of {label}, $\\rho\\in[{window[0]:.2f},{window[1]:.2f}]$"
     # A change can only be located where the run has packings on both sides of the claimed interval.
     below, above = sides(curve, claimed)
     if below < MIN_SIDE or above < MIN_SIDE:
