@@ -294,6 +294,7 @@ class Fixtures(unittest.TestCase):
         self.assertAlmostEqual(float(k.numbers["estimate"]), 0.9, delta=0.01)
         self.assertEqual(k.verdict, pc.NOT)
         self.assertIn("crystal", k.reason)
+        self.assertFalse(k.testable)  # uninformative, not a contradiction
 
     def test_poisson_with_two_replicates_uses_student_t(self):
         # k = 5.753 from two replicates whose bootstrap se is 0.038 (this project's smoke run): t = 3.1 with one

@@ -339,11 +339,12 @@ def claim_kauzmann(data):
         NOT if est > FCC else PARTLY if est > RCP[1] or overlaps else NOT
     reproduced = f"${tex.number(est, 3)}$ ${tex.interval(lo, hi, 3)}$"
     reason = f"{len(curve)} points; {len(draws)} of {st.DRAWS} draws had a falling line"
-    if est > FCC:
+    if est > FCC:  # uninformative rather than contradicted: counted with the claims the run cannot test
         reason += f"; the bound lies above the crystal's {FCC}, so it says nothing"
+        reproduced += ", above any packing: no bound"
     return Result("kauzmann", "compactivity", None, original, verdict, reproduced, method, reason,
                   {"estimate": tex.number(est, 3), "ci_lo": tex.number(lo, 3), "ci_hi": tex.number(hi, 3),
-                   "points": len(curve)})
+                   "points": len(curve)}, testable=est <= FCC)
 
 
 def _largest_n(rows):
