@@ -216,7 +216,7 @@ def claim_k_poisson(data):
     method = "moment $k$ of Poisson points against Gilbert's value"
     if not rows:
         return untestable("k_poisson", "voronoi", "$5.586$", method, "no Poisson points",
-                          "points.tsv has no series=poisson row")
+                          "points.tsv has no series=poisson row", {"k": "n/a", "k_mle": "n/a", "z": "n/a"})
     vals = [(r["k_moment"], r["k_moment_se"]) for r in rows]
     dof = None
     if len(vals) == 1:
@@ -230,9 +230,9 @@ def claim_k_poisson(data):
     z = None if t is None else t if dof is None else math.copysign(st.normal_z(st.t_two_sided(t, dof)), t)
     verdict = verdict_value(z, (k - POISSON_K) / POISSON_K, 0.01)
     mle = [(r["k_mle"], r["k_mle_se"]) for r in rows if r["k_mle"] is not None]
-    numbers = {"k": tex.value_pm(k, se), "z": tex.number(z, 1) if z is not None else "n/a"}
-    if mle:
-        numbers["k_mle"] = tex.value_pm(*mle[0])
+    numbers = {"k": tex.value_pm(k, se), "z": tex.number(z, 1) if z is not None else "n/a",
+               "k_mle": tex.value_pm(*replicate_mean(rows[0], "k_mle")[:2]) if len(rows) == 1 and mle
+               else tex.value_pm(*mle[0]) if mle else "n/a"}
     if t is None:
         reason = "no standard error"
     elif dof is None:
