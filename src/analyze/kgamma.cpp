@@ -48,6 +48,11 @@ double kgamma_cdf(double v, double k, double chi, double vmin) {
 
 double gamma_mle_shape(double s) {
   if (!(s > 0) || !std::isfinite(s)) throw Error("gamma_mle_shape: the statistic must be positive and finite");
+  // Large k (nearly equal cells: lattices, jittered lattices): ln k - psi(k) is a difference of two numbers
+  // near ln k that agree to ~1/(2k), so below s ~ 1e-6 it cannot be evaluated, let alone bracketed. There
+  // the series ln k - psi(k) = 1/(2k) + 1/(12k^2) - 1/(120k^4) + ... truncated after two terms is exact to
+  // ~1/(60k^3) relative (< 1e-17 at k > 5e5): solve 12 s k^2 - 6 k - 1 = 0.
+  if (s < kGammaSeriesBelow) return (6.0 + std::sqrt(36.0 + 48.0 * s)) / (24.0 * s);
   (void)kGslQuiet;
   gsl_function f{&shape_equation, &s};
   std::unique_ptr<gsl_root_fsolver, void (*)(gsl_root_fsolver*)> solver(gsl_root_fsolver_alloc(gsl_root_fsolver_brent),
@@ -106,10 +111,15 @@ KGammaFit fit_kgamma(const std::vector<double>& v, double vmin) {
     Sum logs;
     for (double x : v) logs.add(std::log(x - vmin));
     const double s = std::log(free) - logs.value() / double(r.n);
-    if (s > 0) {  // s > 0 for unequal values (Jensen), unless round-off wins for k beyond ~1e15
+    // s > 0 for unequal values (Jensen), but it is computed to ~1e-16 absolute: below kGammaUnresolvedBelow
+    // (k beyond ~5e11) round-off is more than 1e-4 of it, and k_mle is left null, as for equal cells.
+    if (s >= kGammaUnresolvedBelow) {
       r.k_mle = gamma_mle_shape(s);
       r.chi_mle = free / r.k_mle;
-      r.k_mle_stderr = std::sqrt(r.k_mle / (double(r.n) * (r.k_mle * gsl_sf_psi_1(r.k_mle) - 1.0)));
+      // k psi'(k) - 1 = 1/(2k) + 1/(6k^2) - ... cancels like the shape equation at large k: the same series.
+      const double k = r.k_mle;
+      const double curvature = k > 1e5 ? 0.5 / k + 1.0 / (6.0 * k * k) : k * gsl_sf_psi_1(k) - 1.0;
+      r.k_mle_stderr = std::sqrt(k / (double(r.n) * curvature));
     }
   }
   if (std::isfinite(r.k_mle)) {

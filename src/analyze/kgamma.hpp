@@ -30,7 +30,8 @@ struct KGammaFit {
   double k_moment = NAN;    // (mean - vmin)^2 / sigma^2
   double chi_moment = NAN;  // (mean - vmin) / k_moment
   // Maximum likelihood with vmin fixed: x = V - vmin, solve ln k - psi(k) = ln(mean x) - mean(ln x);
-  // chi_mle = mean x / k_mle. NaN when some V <= vmin (the likelihood is zero) or all V are equal.
+  // chi_mle = mean x / k_mle. NaN when some V <= vmin (the likelihood is zero), all V are equal, or they are
+  // so nearly equal (k beyond ~5e11) that the statistic is mostly round-off.
   double k_mle = NAN;
   double chi_mle = NAN;
   double k_mle_stderr = NAN;  // asymptotic: sqrt(k / (n (k psi'(k) - 1))), independent gamma samples
@@ -47,6 +48,10 @@ KGammaFit fit_kgamma(const std::vector<double>& v, double vmin);
 // The shape k > 0 with ln k - psi(k) = s, for s > 0 (GSL digamma, Brent's method on the bracket
 // [1/(2s), 1/s], which holds because 1/(2k) < ln k - psi(k) < 1/k for every k > 0).
 double gamma_mle_shape(double s);
+// gamma_mle_shape uses the large-k series below this statistic (k above ~5e5), the root finder above it.
+constexpr double kGammaSeriesBelow = 1e-6;
+// fit_kgamma leaves k_mle null below this statistic (k above ~5e11: s is then mostly round-off).
+constexpr double kGammaUnresolvedBelow = 1e-12;
 
 // sup |F_n - F| of the sample v against the k-gamma with (k, chi, vmin).
 double ks_distance_kgamma(std::vector<double> v, double k, double chi, double vmin);
