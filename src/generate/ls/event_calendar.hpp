@@ -30,11 +30,6 @@ inline bool earlier(const CalendarEntry& a, const CalendarEntry& b) {
   return a.time < b.time || (a.time == b.time && a.id < b.id);
 }
 
-// The same order, computed without short-circuit branches (for choosing between two children).
-inline bool earlier_branchless(const CalendarEntry& a, const CalendarEntry& b) {
-  return (a.time < b.time) | ((a.time == b.time) & (a.id < b.id));
-}
-
 class BinaryHeapCalendar {
  public:
   // n particles, every event at `time`.
@@ -63,30 +58,20 @@ class BinaryHeapCalendar {
         k = parent;
       }
     } else {
-      // Later: move the hole down along the earlier children to a leaf (one comparison per level, chosen
-      // without a branch), then lift e from there. A new time usually belongs near the bottom (half of the
-      // entries are leaves), so this does about half the comparisons of the textbook sift-down, and those are
-      // the unpredictable ones (Wegener's bottom-up heapsort). e cannot rise above its old slot: every
-      // ancestor of it is earlier than the old entry, hence than e.
-      const std::size_t home = k, n = heap_.size();
+      const std::size_t n = heap_.size();
       while (true) {
         std::size_t child = 2 * k + 1;
         if (child >= n) break;
-        // Ask for the four grandchildren (64 bytes, over at most two cache lines) while comparing the
-        // children: below the cached top levels of a large heap every level is a miss, and this overlaps them.
+        // Ask for the four grandchildren (64 bytes, over at most two cache lines) while comparing the children:
+        // below the cached top levels of a large heap each level is a miss, and this overlaps them.
         if (4 * k + 6 < n) {
           __builtin_prefetch(&heap_[4 * k + 3]);
           __builtin_prefetch(&heap_[4 * k + 6]);
         }
-        if (child + 1 < n) child += std::size_t(earlier_branchless(heap_[child + 1], heap_[child]));
+        if (child + 1 < n && earlier(heap_[child + 1], heap_[child])) ++child;
+        if (!earlier(heap_[child], e)) break;
         place(k, heap_[child]);
         k = child;
-      }
-      while (k > home) {
-        const std::size_t parent = (k - 1) / 2;
-        if (!earlier(e, heap_[parent])) break;
-        place(k, heap_[parent]);
-        k = parent;
       }
     }
     place(k, e);
