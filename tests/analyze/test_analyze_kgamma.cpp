@@ -139,12 +139,12 @@ TEST_CASE("test_analyze_kgamma degenerate samples", "[analyze]") {
 }
 
 TEST_CASE("test_analyze_kgamma nearly equal cells: large k from the series, null beyond round-off", "[analyze]") {
-  // The two sides of the switch to the large-k series agree: the root finder is still good to ~1e-9 at
-  // s = 1.01e-6 (k ~ 5e5, see above), the series is exact there to ~1e-17.
+  // The two sides of the switch to the large-k series agree: the root finder is still good to ~1e-9 just
+  // above s = 1e-6 (k ~ 5e5, see above), the series is exact there to ~1e-17.
   const double a = gamma_mle_shape(kGammaSeriesBelow * 1.0001), b = gamma_mle_shape(kGammaSeriesBelow * 0.9999);
   CHECK(a * 1.0001 == Approx(b * 0.9999).epsilon(1e-7));  // k s is continuous: ~1/2 + s/12 on both sides
   CHECK(gamma_mle_shape(1e-10) == Approx(0.5e10).epsilon(1e-9));
-  // A jittered lattice: volumes with a relative spread of 1e-5 (k ~ 1e10 from the moments). This used to
+  // A jittered lattice: volumes with a relative spread of 1e-5 (k ~ 3.5e6 from the moments). This used to
   // fail with "no bracket" (granpack voronoi on FCC jittered by 1e-8 .. 1e-6 d). ML and moment k are two
   // estimators of one k: they agree to a few times sqrt(2/n) = 2% at n = 5000.
   Rng rng(11);
@@ -156,7 +156,7 @@ TEST_CASE("test_analyze_kgamma nearly equal cells: large k from the series, null
   CHECK(f.k_mle == Approx(f.k_moment).epsilon(0.08));
   CHECK(f.k_mle_stderr == Approx(f.k_mle * std::sqrt(2.0 / 5000)).epsilon(0.01));
   CHECK(f.ks_fit == "mle");
-  // Spread 1e-9 (k ~ 1e17): the statistic ~ 1e-19 is below what double precision resolves: null, no error.
+  // Spread 1e-9 (k ~ 3.5e14): the statistic ~ 1e-15 is below what double precision resolves: null, no error.
   for (double& x : v) x = cell * (1.0 + 1e-9 * rng.normal());
   const KGammaFit g = fit_kgamma(v, vmin);
   CHECK(std::isnan(g.k_mle));

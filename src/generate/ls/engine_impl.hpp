@@ -27,6 +27,21 @@ inline bool cannot_beat(double a, double b, double c, double limit) {
   return a > 0.0 && c > 0.0 && b < 0.0 && c >= -2.0 * b * limit;
 }
 
+// The test every prediction runs per candidate: the contact time of i with j (r: x_i minus the image of x_j,
+// both now at t0) if it comes before both `best` and j's own pending event, else kNever.
+// Forced inline: it is the body of the two hottest loops, and GCC left it out of line.
+[[gnu::always_inline]] inline double sooner_contact(const double r[3], const Body& bi, const Body& bj, double sigma,
+                                                    double rate, double t0, double best) {
+  const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
+  const double b = r[0] * vx + r[1] * vy + r[2] * vz - sigma * rate;
+  const double a = vx * vx + vy * vy + vz * vz - rate * rate;
+  if (b >= 0.0 && a >= 0.0) return kNever;  // opening for ever
+  const double c = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sigma * sigma;
+  if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) return kNever;
+  const double t = t0 + first_contact_time(a, b, c);
+  return t < best && t < bj.event_time ? t : kNever;
+}
+
 template <class Calendar>
 Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius,
                          double growth_rate, int cells_per_side)
@@ -200,17 +215,10 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
     image_offset(cand[s].image, off);
     const Body& bj = body_[j];
     const double dtj = t0 - bj.t;
-    const double rx = xi[0] - (bj.x[0] + bj.v[0] * dtj + off[0]);
-    const double ry = xi[1] - (bj.x[1] + bj.v[1] * dtj + off[1]);
-    const double rz = xi[2] - (bj.x[2] + bj.v[2] * dtj + off[2]);
-    const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
-    const double b = rx * vx + ry * vy + rz * vz - sigma * rate;
-    const double a = vx * vx + vy * vy + vz * vz - rate * rate;
-    if (b >= 0.0 && a >= 0.0) continue;  // opening for ever
-    const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
-    if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) continue;
-    const double t = t0 + first_contact_time(a, b, c);
-    if (t < best && t < bj.event_time) {
+    const double r[3] = {xi[0] - (bj.x[0] + bj.v[0] * dtj + off[0]), xi[1] - (bj.x[1] + bj.v[1] * dtj + off[1]),
+                         xi[2] - (bj.x[2] + bj.v[2] * dtj + off[2])};
+    const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
+    if (t < kNever) {
       best = t;
       partner = j;
       image = cand[s].image;
@@ -320,17 +328,10 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
     const std::uint32_t j = list[s];
     const Body& bj = body_[j];
     const double dtj = t0 - bj.t;
-    const double rx = nearest(xi[0] - (bj.x[0] + bj.v[0] * dtj));
-    const double ry = nearest(xi[1] - (bj.x[1] + bj.v[1] * dtj));
-    const double rz = nearest(xi[2] - (bj.x[2] + bj.v[2] * dtj));
-    const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
-    const double b = rx * vx + ry * vy + rz * vz - sigma * rate;
-    const double a = vx * vx + vy * vy + vz * vz - rate * rate;
-    if (b >= 0.0 && a >= 0.0) continue;
-    const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
-    if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) continue;
-    const double t = t0 + first_contact_time(a, b, c);
-    if (t < best && t < bj.event_time) {
+    const double r[3] = {nearest(xi[0] - (bj.x[0] + bj.v[0] * dtj)), nearest(xi[1] - (bj.x[1] + bj.v[1] * dtj)),
+                         nearest(xi[2] - (bj.x[2] + bj.v[2] * dtj))};
+    const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
+    if (t < kNever) {
       best = t;
       partner = j;
       found = true;
