@@ -26,7 +26,7 @@
 
 namespace granpack {
 
-enum class LsCalendar { kBinaryHeap, kQuaternaryHeap, kTournament };
+enum class LsCalendar { kBinaryHeap, kQuaternaryHeap, kTournament, kCalendarQueue };
 
 struct LsParameters {
   std::size_t n = 0;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "generate/ls/calendar_queue.hpp"
 #include "generate/ls/engine_impl.hpp"
 #include "generate/ls/protocol.hpp"
 
@@ -97,8 +98,9 @@ int main(int argc, char** argv) {
     const double heap = replay<granpack::ls::BinaryHeapCalendar>(*trace, updates);
     const double heap4 = replay<granpack::ls::QuaternaryHeapCalendar>(*trace, updates);
     const double tour = replay<granpack::ls::TournamentCalendar>(*trace, updates);
+    const double queue = replay<granpack::ls::CalendarQueue>(*trace, updates);
     for (const auto& [cal, s] : {std::pair<const char*, double>{"binary_heap", heap}, {"quaternary_heap", heap4},
-                                 {"tournament", tour}})
+                                 {"tournament", tour}, {"calendar_queue", queue}})
       std::printf("%zu\t%g\t%s\t%s\t%zu\t%.2f\n", p.n, p.growth_rate, name, cal, updates, 1e9 * s / double(updates));
   }
   return 0;

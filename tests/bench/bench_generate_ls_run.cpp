@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   for (int k = 4; k < argc; ++k) {
     if (std::strcmp(argv[k], "--cycles") == 0) cycles = true;
     else if (std::strcmp(argv[k], "--tournament") == 0) p.calendar = granpack::LsCalendar::kTournament;
+    else if (std::strcmp(argv[k], "--queue") == 0) p.calendar = granpack::LsCalendar::kCalendarQueue;
     else if (std::strcmp(argv[k], "--heap4") == 0) p.calendar = granpack::LsCalendar::kQuaternaryHeap;
     else if (std::strncmp(argv[k], "--lists=", 8) == 0) p.neighbour_lists_from_pressure = std::strtod(argv[k] + 8, nullptr);
     else p.max_events = std::strtoull(argv[k], nullptr, 10);

@@ -33,7 +33,7 @@ void CellList::remove(std::uint32_t particle, std::uint32_t cell) {
 
 void CellList::grow() {
   const std::uint32_t bigger = capacity_ * 2;
-  std::vector<std::uint32_t> s(count_.size() * bigger, 0);
+  HugePageVector<std::uint32_t> s(count_.size() * bigger, 0);
   for (std::size_t c = 0; c < count_.size(); ++c)
     for (std::uint32_t k = 0; k < count_[c]; ++k) s[c * bigger + k] = slots_[c * capacity_ + k];
   slots_.swap(s);

@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "util/huge_pages.hpp"
+
 namespace granpack::ls {
 
 class CellList {
@@ -46,9 +48,9 @@ class CellList {
   int n_;
   double width_;
   std::uint32_t capacity_ = 8;
-  std::vector<std::uint32_t> slots_;   // cell * capacity_ + k
-  std::vector<std::uint32_t> count_;   // per cell
-  std::vector<std::uint32_t> where_;   // per particle: its slot within its cell
+  HugePageVector<std::uint32_t> slots_;   // cell * capacity_ + k
+  HugePageVector<std::uint32_t> count_;   // per cell
+  HugePageVector<std::uint32_t> where_;   // per particle: its slot within its cell
 };
 
 }  // namespace granpack::ls

@@ -35,6 +35,7 @@
 #include "generate/ls/cell_list.hpp"
 #include "generate/ls/event_calendar.hpp"
 #include "geometry/vec3.hpp"
+#include "util/huge_pages.hpp"
 
 namespace granpack::ls {
 
@@ -150,16 +151,17 @@ class Engine {
   void process_collision(std::uint32_t i, CycleReport& report);
   void process_transfer(std::uint32_t i);
 
-  std::vector<Body> body_;
-  std::vector<PendingEvent> event_;
-  std::vector<std::uint32_t> cell_;                 // flat cell index
-  std::vector<std::array<std::int16_t, 3>> coord_;  // cell coordinates
-  std::vector<std::uint32_t> original_;             // internal index -> original index
-  std::vector<std::uint32_t> slot_;                 // original index -> internal index
+  // The per-particle arrays are read at random: on huge pages (util/huge_pages.hpp).
+  HugePageVector<Body> body_;
+  HugePageVector<PendingEvent> event_;
+  HugePageVector<std::uint32_t> cell_;                 // flat cell index
+  HugePageVector<std::array<std::int16_t, 3>> coord_;  // cell coordinates
+  HugePageVector<std::uint32_t> original_;             // internal index -> original index
+  HugePageVector<std::uint32_t> slot_;                 // original index -> internal index
   CellList cells_;
   Calendar calendar_;
   bool lists_ = false;
-  std::vector<BoundingSphere> sphere_;
+  HugePageVector<BoundingSphere> sphere_;
   // predict_cells' gathered candidates (27 cells' worth; grows with the cell capacity).
   struct Candidate {
     std::uint32_t j;
@@ -172,7 +174,7 @@ class Engine {
     std::uint32_t word[16];
   };
   std::uint32_t list_stride_ = 16;
-  std::vector<ListLine> list_;
+  HugePageVector<ListLine> list_;
   std::uint32_t* list_of(std::uint32_t i) { return list_[0].word + std::size_t(i) * list_stride_; }
   const std::uint32_t* list_of(std::uint32_t i) const { return list_[0].word + std::size_t(i) * list_stride_; }
   double now_ = 0, r0_ = 0, growth_rate_ = 0;

@@ -74,9 +74,9 @@ void Engine<Calendar>::reorder_by_cell() {
   for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
   std::vector<std::uint32_t> order(n);  // new index -> old index
   for (std::uint32_t i = 0; i < n; ++i) order[start[cell_[i]]++] = i;
-  std::vector<Body> body(n);
-  std::vector<std::uint32_t> cell(n), original(n);
-  std::vector<std::array<std::int16_t, 3>> coord(n);
+  HugePageVector<Body> body(n);
+  HugePageVector<std::uint32_t> cell(n), original(n);
+  HugePageVector<std::array<std::int16_t, 3>> coord(n);
   for (std::size_t k = 0; k < n; ++k) {
     body[k] = body_[order[k]];
     cell[k] = cell_[order[k]];
@@ -87,8 +87,8 @@ void Engine<Calendar>::reorder_by_cell() {
   if (lists_) {
     std::vector<std::uint32_t> renumber(n);
     for (std::uint32_t k = 0; k < n; ++k) renumber[order[k]] = k;
-    std::vector<BoundingSphere> sphere(n);
-    std::vector<ListLine> lines(list_.size());
+    HugePageVector<BoundingSphere> sphere(n);
+    HugePageVector<ListLine> lines(list_.size());
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t o = order[k];
       sphere[k] = sphere_[o];
@@ -296,6 +296,7 @@ template <class Calendar>
 void Engine<Calendar>::prefetch_for_prediction(std::uint32_t i) const {
   __builtin_prefetch(&body_[i]);
   __builtin_prefetch(&coord_[i]);
+  __builtin_prefetch(&event_[i]);
   if (lists_) {
     __builtin_prefetch(list_of(i));
     __builtin_prefetch(&sphere_[i]);
@@ -367,7 +368,7 @@ double Engine<Calendar>::skin() const {
 template <class Calendar>
 void Engine<Calendar>::grow_lists() {
   const std::uint32_t bigger = list_stride_ * 2;
-  std::vector<ListLine> lines(body_.size() * bigger / 16);
+  HugePageVector<ListLine> lines(body_.size() * bigger / 16);
   for (std::uint32_t i = 0; i < body_.size(); ++i) {
     const std::uint32_t* from = list_of(i);
     std::uint32_t* to = lines[0].word + std::size_t(i) * bigger;
@@ -542,7 +543,13 @@ CycleReport Engine<Calendar>::run(std::uint64_t max_events, double horizon) {
   const std::uint64_t events0 = counters_.events();
   while (counters_.events() - events0 < max_events) {
     const std::uint32_t i = calendar_.top();
+    // A two-stage pipeline over events (memory latency, no effect on results): the lines of the runner-up,
+    // usually the next top, are asked for now; when it is the top, one event later, its list and event are in
+    // cache, so its neighbours and its partner can be asked for at once, before its prediction needs them.
     prefetch_for_prediction(i);
+    if (lists_) prefetch_neighbours(i);
+    if (event_[i].kind == EventKind::kCollision) prefetch_for_prediction(event_[i].partner);
+    prefetch_for_prediction(calendar_.runner_up());
     const double t = calendar_.top_time();
     if (t > horizon) {
       now_ = horizon;

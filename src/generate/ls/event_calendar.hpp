@@ -19,6 +19,8 @@
 #include <limits>
 #include <vector>
 
+#include "util/huge_pages.hpp"
+
 namespace granpack::ls {
 
 struct CalendarEntry {
@@ -45,6 +47,11 @@ class BinaryHeapCalendar {
   std::uint32_t top() const { return heap_[0].id; }
   double top_time() const { return heap_[0].time; }
   double time(std::uint32_t i) const { return heap_[slot_[i]].time; }
+  // The particle whose event is next after the top's: the likely next top, for prefetching (only a hint).
+  std::uint32_t runner_up() const {
+    if (heap_.size() < 3) return heap_[heap_.size() - 1].id;
+    return earlier(heap_[2], heap_[1]) ? heap_[2].id : heap_[1].id;
+  }
 
   void update(std::uint32_t i, double t) {
     std::size_t k = slot_[i];
@@ -82,8 +89,8 @@ class BinaryHeapCalendar {
     heap_[k] = e;
     slot_[e.id] = std::uint32_t(k);
   }
-  std::vector<CalendarEntry> heap_;
-  std::vector<std::uint32_t> slot_;
+  HugePageVector<CalendarEntry> heap_;
+  HugePageVector<std::uint32_t> slot_;
 };
 
 class QuaternaryHeapCalendar {
@@ -100,6 +107,7 @@ class QuaternaryHeapCalendar {
   std::uint32_t top() const { return heap_[0].id; }
   double top_time() const { return heap_[0].time; }
   double time(std::uint32_t i) const { return heap_[slot_[i]].time; }
+  std::uint32_t runner_up() const { return heap_[heap_.size() > 1 ? 1 : 0].id; }  // a hint: one of the four
 
   void update(std::uint32_t i, double t) {
     std::size_t k = slot_[i];
@@ -134,8 +142,8 @@ class QuaternaryHeapCalendar {
     heap_[k] = e;
     slot_[e.id] = std::uint32_t(k);
   }
-  std::vector<CalendarEntry> heap_;
-  std::vector<std::uint32_t> slot_;
+  HugePageVector<CalendarEntry> heap_;
+  HugePageVector<std::uint32_t> slot_;
 };
 
 class TournamentCalendar {
@@ -152,6 +160,11 @@ class TournamentCalendar {
   std::uint32_t top() const { return node_[1].id; }
   double top_time() const { return node_[1].time; }
   double time(std::uint32_t i) const { return node_[leaves_ + i].time; }
+  std::uint32_t runner_up() const {  // the winner of the half the top did not come from
+    if (leaves_ < 2) return top();
+    const std::uint32_t other = node_[2].id == top() ? node_[3].id : node_[2].id;
+    return other < n_ ? other : top();
+  }
 
   void update(std::uint32_t i, double t) {
     std::size_t k = leaves_ + i;
@@ -168,7 +181,7 @@ class TournamentCalendar {
  private:
   static CalendarEntry winner(const CalendarEntry& a, const CalendarEntry& b) { return earlier(b, a) ? b : a; }
   std::size_t leaves_ = 1, n_ = 0;
-  std::vector<CalendarEntry> node_;  // 1-based; node_[leaves_ + i] is particle i
+  HugePageVector<CalendarEntry> node_;  // 1-based; node_[leaves_ + i] is particle i
 };
 
 }  // namespace granpack::ls
