@@ -31,10 +31,6 @@ class CalendarQueue {
   std::uint32_t top() const { return heap_[0].id; }
   double top_time() const { return heap_[0].time; }
   double time(std::uint32_t i) const { return node_[i].time; }
-  std::uint32_t runner_up() const {  // a hint for prefetching: the next in the heap (or the top itself)
-    if (heap_.size() < 3) return heap_[heap_.size() - 1].id;
-    return earlier(heap_[2], heap_[1]) ? heap_[2].id : heap_[1].id;
-  }
   void update(std::uint32_t i, double t);
 
   // Diagnostics (tests, benchmarks): the bucket width (0 while untuned) and the entries outside the heap.
@@ -234,6 +230,12 @@ inline void CalendarQueue::settle() {
       k = next;
     }
     head = kNil;
+  }
+  // Walking a bucket is a chain of cache misses (node to node): ask for the first entries of the next two
+  // buckets now, a settle or two before they are walked.
+  for (std::int64_t ahead = 1; ahead <= 2; ++ahead) {
+    const std::uint32_t first = head_[std::uint64_t(current_ + ahead) & mask_];
+    if (first != kNil) __builtin_prefetch(&node_[first]);
   }
 }
 

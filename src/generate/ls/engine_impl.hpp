@@ -296,7 +296,6 @@ template <class Calendar>
 void Engine<Calendar>::prefetch_for_prediction(std::uint32_t i) const {
   __builtin_prefetch(&body_[i]);
   __builtin_prefetch(&coord_[i]);
-  __builtin_prefetch(&event_[i]);
   if (lists_) {
     __builtin_prefetch(list_of(i));
     __builtin_prefetch(&sphere_[i]);
@@ -543,13 +542,7 @@ CycleReport Engine<Calendar>::run(std::uint64_t max_events, double horizon) {
   const std::uint64_t events0 = counters_.events();
   while (counters_.events() - events0 < max_events) {
     const std::uint32_t i = calendar_.top();
-    // A two-stage pipeline over events (memory latency, no effect on results): the lines of the runner-up,
-    // usually the next top, are asked for now; when it is the top, one event later, its list and event are in
-    // cache, so its neighbours and its partner can be asked for at once, before its prediction needs them.
     prefetch_for_prediction(i);
-    if (lists_) prefetch_neighbours(i);
-    if (event_[i].kind == EventKind::kCollision) prefetch_for_prediction(event_[i].partner);
-    prefetch_for_prediction(calendar_.runner_up());
     const double t = calendar_.top_time();
     if (t > horizon) {
       now_ = horizon;

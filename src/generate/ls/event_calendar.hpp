@@ -47,11 +47,6 @@ class BinaryHeapCalendar {
   std::uint32_t top() const { return heap_[0].id; }
   double top_time() const { return heap_[0].time; }
   double time(std::uint32_t i) const { return heap_[slot_[i]].time; }
-  // The particle whose event is next after the top's: the likely next top, for prefetching (only a hint).
-  std::uint32_t runner_up() const {
-    if (heap_.size() < 3) return heap_[heap_.size() - 1].id;
-    return earlier(heap_[2], heap_[1]) ? heap_[2].id : heap_[1].id;
-  }
 
   void update(std::uint32_t i, double t) {
     std::size_t k = slot_[i];
@@ -107,7 +102,6 @@ class QuaternaryHeapCalendar {
   std::uint32_t top() const { return heap_[0].id; }
   double top_time() const { return heap_[0].time; }
   double time(std::uint32_t i) const { return heap_[slot_[i]].time; }
-  std::uint32_t runner_up() const { return heap_[heap_.size() > 1 ? 1 : 0].id; }  // a hint: one of the four
 
   void update(std::uint32_t i, double t) {
     std::size_t k = slot_[i];
@@ -160,11 +154,6 @@ class TournamentCalendar {
   std::uint32_t top() const { return node_[1].id; }
   double top_time() const { return node_[1].time; }
   double time(std::uint32_t i) const { return node_[leaves_ + i].time; }
-  std::uint32_t runner_up() const {  // the winner of the half the top did not come from
-    if (leaves_ < 2) return top();
-    const std::uint32_t other = node_[2].id == top() ? node_[3].id : node_[2].id;
-    return other < n_ ? other : top();
-  }
 
   void update(std::uint32_t i, double t) {
     std::size_t k = leaves_ + i;
