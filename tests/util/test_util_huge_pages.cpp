@@ -1,6 +1,9 @@
 // util/huge_pages: the advice changes speed only, never contents.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "util/huge_pages.hpp"
 
 using namespace granpack;
@@ -19,4 +22,20 @@ TEST_CASE("test_util_huge_pages vectors hold what they are given", "[util]") {
   char buf[100];
   advise_huge_pages(buf + 3, sizeof buf - 3);
   advise_huge_pages(nullptr, 0);
+}
+
+TEST_CASE("test_util_huge_pages allocator aligns large blocks to huge pages", "[util]") {
+  // Blocks of >= 1 MiB start on a 2 MiB boundary (so every page of them can be huge); smaller ones are
+  // ordinary. Contents survive growth (reallocation from small to large and back through swap).
+  HugePageVector<double> small(1000, 1.5);
+  CHECK(std::count(small.begin(), small.end(), 1.5) == 1000);
+  HugePageVector<double> large((std::size_t(3) << 20) / sizeof(double), 2.5);
+  CHECK(reinterpret_cast<std::uintptr_t>(large.data()) % (std::size_t(2) << 20) == 0);
+  for (int k = 0; k < 200000; ++k) small.push_back(double(k));
+  CHECK(small[999] == 1.5);
+  CHECK(small[1000 + 123456] == 123456.0);
+  CHECK(reinterpret_cast<std::uintptr_t>(small.data()) % (std::size_t(2) << 20) == 0);
+  small.swap(large);
+  CHECK(large[1000 + 199999] == 199999.0);
+  CHECK(small.back() == 2.5);
 }
