@@ -3,7 +3,8 @@
 #  - rate: collisions and events per CPU second, CPU seconds, peak memory, collisions needed to jam, for
 #    N = 1e3, 1e4, 1e5 and several growth rates (one seed each; CPU time from getrusage in-process);
 #  - scaling: collisions per grain needed to jam against G (a fit over the rate rows; flat in N);
-#  - calendar: the two event calendars on the same run (identical event order, so only the time differs);
+#  - calendar: the event calendars (binary heap, tournament tree, calendar queue) on the same run (identical
+#    event order, so only the time differs);
 #  - target: CPU time to jam N = 1e4 at G = 0.0232 against the reference code's 43 s on this machine type
 #    (issue 3: target ratio <= 0.5, reaching phi 0.629 +- 0.004), and collisions/s against its 2.0-2.6e5;
 #  - calibration: the machine-speed loop, so that runs on other (or loaded) machines can be compared.
@@ -20,7 +21,7 @@ row() {  # section n g calendar-flag
   local load; load=$(cut -d' ' -f1 /proc/loadavg)
   local out; out=$("$RUN" "$n" "$g" 1 $flag)
   IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$out"
-  local cal=heap; [ "$flag" = "--tournament" ] && cal=tournament
+  local cal=heap; [ "$flag" = "--tournament" ] && cal=tournament; [ "$flag" = "--queue" ] && cal=calendar_queue
   awk -v s="$section" -v n="$rn" -v g="$rg" -v cal="$cal" -v reason="$reason" -v phi="$phi" -v c="$coll" \
       -v e="$events" -v cpu="$cpu" -v cps="$cps" -v eps="$eps" -v rss="$rss" -v rebuilds="$rebuilds" -v load="$load" \
       'BEGIN { printf "%s\t%s\t%s\t%g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%.1f\t%s\t%s\n", s, n, g, 2 * g, cal, reason, phi, c, e, cpu, cps, eps, rss, c / n, rebuilds, load }'
@@ -42,6 +43,7 @@ awk -F'\t' '$3 <= 0.05 { x = log($3); y = log($14); n++; sx += x; sy += y; sxx +
         printf "scaling\t\t<=0.05\t\t\tcollisions_per_particle=%.4g*G^%.3f\t\t\t\t\t\t\t\t%.1f\t\t\n", a, b, plateau / m }' "$rates"
 row calendar 10000 0.0232
 row calendar 10000 0.0232 --tournament
+row calendar 10000 0.0232 --queue
 
 # The target row, from a fresh run of the reference case.
 load=$(cut -d' ' -f1 /proc/loadavg)
