@@ -40,7 +40,7 @@ struct LsParameters {
   // Implementation choice, not protocol: predict from neighbour lists instead of the 27 cells once the
   // reduced pressure exceeds this (jamming runs only; +inf: never). Same physics, different bookkeeping.
   double neighbour_lists_from_pressure = 10;
-  LsCalendar calendar = LsCalendar::kBinaryHeap;  // implementation choice (see ls/event_calendar.hpp)
+  LsCalendar calendar = LsCalendar::kBinaryHeap;  // implementation choice (ls/event_calendar.hpp, ls/calendar_queue.hpp)
 };
 
 // Checks the parameters, throwing UsageError with a one-line message.

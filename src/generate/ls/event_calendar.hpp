@@ -12,7 +12,8 @@
 //  - TournamentCalendar: a complete binary tournament tree over the particles (DynamO's CBT): leaves are the
 //    particles, each internal node holds the winner of its two children; an update replays the matches on the
 //    leaf's path to the root. Always log2 N steps, but each is one branch-light comparison.
-// tests/generate/test_generate_ls_calendar.cpp checks both against a sorted list; bench_generate_ls_calendar
+//  - CalendarQueue (calendar_queue.hpp): time buckets, O(1) per update.
+// tests/generate/test_generate_ls_calendar.cpp checks all against a sorted list; bench_generate_ls_calendar
 // times them on the engine's real update pattern, which decides the default (see engine.hpp).
 #pragma once
 #include <cstdint>
