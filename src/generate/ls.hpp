@@ -40,7 +40,8 @@ struct LsParameters {
   // Implementation choice, not protocol: predict from neighbour lists instead of the 27 cells once the
   // reduced pressure exceeds this (jamming runs only; +inf: never). Same physics, different bookkeeping.
   double neighbour_lists_from_pressure = 10;
-  LsCalendar calendar = LsCalendar::kBinaryHeap;  // implementation choice (ls/event_calendar.hpp, ls/calendar_queue.hpp)
+  // Implementation choice (ls/event_calendar.hpp, ls/calendar_queue.hpp): same event order, same bytes.
+  LsCalendar calendar = LsCalendar::kBinaryHeap;
 };
 
 // Checks the parameters, throwing UsageError with a one-line message.

@@ -2,8 +2,9 @@
 // r(t) = r0 + G t in the periodic unit cube, mass 1, flying freely between collisions.
 //
 // Event structure (that of the Skoge et al. 2006 code, whose event counts define the protocol's cycle):
-//  - one pending event per particle, in a calendar keyed by particle (event_calendar.hpp, calendar_queue.hpp): a collision with a
-//    partner (mutual: the partner holds the same event), a transfer (crossing a cell face), or a check (re-predict);
+//  - one pending event per particle, in a calendar keyed by particle (event_calendar.hpp, calendar_queue.hpp):
+//    a collision with a partner (mutual: the partner holds the same event), a transfer (crossing a cell face),
+//    or a check (re-predict);
 //  - predicting i scans the 27 cells around it; a candidate j is accepted only if the contact comes before j's
 //    own event, and then j's event is replaced ("stolen") and j's old partner gets a check at its old time;
 //  - after a collision both particles re-predict. The reference code re-predicts the partner through a check
