@@ -88,6 +88,25 @@ TEST_CASE("test_generate_ls_protocol arrest is exact and runs are reproducible",
   CHECK(generate_ls(p).packing.positions != a.packing.positions);
 }
 
+TEST_CASE("test_generate_ls_protocol every calendar gives the same run", "[generate][ls]") {
+  // The calendars order events by (time, index) alike, so a jam is the same event by event: same positions
+  // to the bit, same counts. N = 1500 at G = 0.05 jams through the neighbour-list phase; the calendar queue
+  // retunes its buckets at every cycle on the way.
+  LsParameters p;
+  p.n = 1500;
+  p.seed = 9;
+  p.growth_rate = 0.05;
+  const LsResult heap = generate_ls(p);
+  REQUIRE(heap.stats.stop_reason == "jammed");
+  for (LsCalendar c : {LsCalendar::kCalendarQueue, LsCalendar::kTournament, LsCalendar::kQuaternaryHeap}) {
+    p.calendar = c;
+    const LsResult other = generate_ls(p);
+    CHECK(other.stats.collisions == heap.stats.collisions);
+    CHECK(other.stats.events == heap.stats.events);
+    CHECK(other.packing.positions == heap.packing.positions);
+  }
+}
+
 TEST_CASE("test_generate_ls_protocol tiny systems jam cleanly at every rate", "[generate][ls]") {
   // N = 2..20 at G = 500 (kicks dominate) and 0.01: each reaches p > 1e12 with gaps ~1e-12 d, in a bounded
   // number of events, without overlap. N = 2 and N = 4 in the unit cell can only end as BCC and FCC.
