@@ -7,6 +7,7 @@ import os
 import random
 import sys
 import tempfile
+import types
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -17,6 +18,7 @@ import aggregate_volumes  # noqa: E402
 import compare_manifest  # noqa: E402
 import lattice  # noqa: E402
 import paper_numbers  # noqa: E402
+import precision  # noqa: E402
 import split_json  # noqa: E402
 import wf  # noqa: E402
 
@@ -156,6 +158,47 @@ class Files(unittest.TestCase):
         self.assertEqual(json.load(open("timing.json")), {"wall_seconds": 1.5, "collisions_per_second": 2e5})
         self.assertEqual(json.load(open("kept.json"))["p"], {"2": 0.1})
         self.assertFalse(os.path.exists("raw.json"))
+
+    def test_precision_rows_apart_above_rcp(self):
+        # Three disordered points and three polycrystalline (rho > 0.655). RCP level of k: the mean of the two
+        # points with rho in [0.635, 0.655], (13 + 14) / 2 = 13.5, its se sqrt(0.2^2 + 0.4^2) / 2 = 0.2236;
+        # the figure's change above RCP: the median of |2 - 13.5|, |12.5 - 13.5|, |4 - 13.5| = 9.5; the worst
+        # error / change: hypot(1.0, 0.2236) / 9.5 (k 12.5 +- 1.0: its own change of 1 would give 1.02); the main
+        # row must not see those points (worst disordered relative se of k: 0.4 / 14 = 0.02857).
+        stats = ["p2", "p3", "p4", "p5", "delta", "sigma_v", "k_moment", "chi_moment"]
+        cols = ["series", "point", "replicates", "status", "rho"] + [c for q in stats for c in (q, q + "_se")]
+        pts = [("ls_jammed", "0.05", 3, 0.62, 12.0, 0.1), ("ls_jammed", "0.001", 5, 0.645, 13.0, 0.2),
+               ("jt", "1e-06", 4, 0.65, 14.0, 0.4), ("jt", "2e-06@0.85", 4, 0.69, 2.0, 0.5),
+               ("jt", "3e-06@0.85", 5, 0.68, 12.5, 1.0), ("jt", "4e-06@0.85", 3, 0.66, 4.0, 0.3)]
+        with open("points.tsv", "w") as f:
+            f.write("\t".join(cols) + "\n")
+            for series, point, reps, rho, k, kse in pts:
+                vals = {q: (1.0, 0.001) for q in stats}
+                vals["k_moment"] = (k, kse)
+                f.write("\t".join([series, point, str(reps), "ok", str(rho)]
+                                  + [str(v) for q in stats for v in vals[q]]) + "\n")
+        with open("global.tsv", "w") as f:
+            f.write("n\trate\truns\tsigma_over_sqrt_n\tsigma_over_sqrt_n_se\tk_glob_per_grain\t"
+                    "k_glob_per_grain_se\n200\t0.001\t60\t0.1\t0.01\t1.0\t0.2\n")
+        wf.seal("in.sha256", ["points.tsv", "global.tsv"])
+
+        class Input(dict):  # snakemake's input: attributes, and ["global"] (a keyword in Python)
+            __getattr__ = dict.__getitem__
+        sm = types.SimpleNamespace(
+            input=Input(points="points.tsv", sums=["in.sha256"], **{"global": "global.tsv"}),
+            output=types.SimpleNamespace(table="precision.tsv", sidecar="precision.sha256"),
+            params=types.SimpleNamespace(
+                profile="test", precision={"fig4_k": {"quantity": "k_moment", "se": 0.03, "relative": True}},
+                above_rcp={"from": 0.655, "level": [0.635, 0.655], "se_of_change": 0.33}))
+        precision.main(sm)
+        rows = wf.read_tsv("precision.tsv")
+        self.assertEqual([r["figure"] for r in rows], ["fig4_k", "fig4_k above RCP"])
+        self.assertEqual(rows[0]["points"], "3")
+        self.assertAlmostEqual(float(rows[0]["worst"]), 0.4 / 14, places=12)
+        self.assertEqual(rows[1]["worst_point"], "jt:3e-06@0.85")
+        self.assertAlmostEqual(float(rows[1]["worst"]), math.hypot(1.0, math.sqrt(0.2 ** 2 + 0.4 ** 2) / 2) / 9.5,
+                               places=12)
+        self.assertEqual((rows[1]["points"], rows[1]["replicates"], rows[1]["met"]), ("3", "5", "1"))
 
     def test_tolerant_comparison(self):
         with open("r.tsv", "w") as f:

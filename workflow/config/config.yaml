@@ -92,6 +92,10 @@ cost:
   jt:                             # to finish at contraction C
     contractions:      [0.01, 0.001, 0.0001, 0.00001, 0.000001]
     seconds_per_grain: [4.0e-5, 4.5e-5, 1.1e-4, 6.7e-4, 6.6e-3]
+  jt_annealed:                    # to finish at contraction C from initial_fraction (measured at N = 2000, 3-5 seeds
+    initial_fraction: 0.85        # each, one core of this machine while the other was busy: 2026-12-17)
+    contractions:      [0.00001, 0.000005, 0.000003, 0.000002, 0.000001]
+    seconds_per_grain: [5.9e-3, 1.15e-2, 1.7e-2, 3.1e-2, 5.7e-2]
   voronoi_seconds_per_grain: 3.5e-5   # periodic, N = 2000, start-up included
   cna_seconds_per_grain: 2.0e-5       # the whole cutoff sweep in one pass
   memory_mb: {base: 200, per_grain_kb: 4}

@@ -117,6 +117,7 @@ rule precision:
         "results/logs/precision.log",
     params:
         precision=config["precision"],
+        above_rcp=config.get("precision_above_rcp"),
         profile=PROFILE,
     script:
         "../scripts/precision.py"

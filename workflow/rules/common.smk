@@ -78,8 +78,9 @@ def lsa_stem(n, g, phi, rep):
     return f"lsa/n{n}/g{fmt(g)}/phi{fmt(phi)}/r{rep}"
 
 
-def jt_stem(n, c, rep):
-    return f"jt/n{n}/c{fmt(c)}/r{rep}"
+def jt_stem(n, c, rep, phi0=None):
+    """JT from the generator's initial fraction (0.74), or annealed from a higher one (phi0)."""
+    return f"jt/n{n}/c{fmt(c)}/r{rep}" if phi0 is None else f"jt/n{n}/f{fmt(phi0)}/c{fmt(c)}/r{rep}"
 
 
 def poisson_stem(n, rep):
@@ -111,26 +112,56 @@ if MISSING:
                    "not replaced): " + ", ".join(f"{m} ({EXPERIMENTS[m]['path']})" for m in MISSING))
 
 
+# --- per-point counts: a section's one count, or the count its *_at table gives a point ---------------------
+def counts_at(table, known, what):
+    """Check that every key of an override table (static.replicates_at, global.runs_at) names a point."""
+    unknown = sorted(set(table) - set(known))
+    if unknown:
+        sys.exit(f"granpack workflow: {what} names {', '.join(unknown)}: not a point of profile {PROFILE}"
+                 f" (its points: {', '.join(known)})")
+    return table
+
+
+def count_text(counts):
+    """How the paper quotes a list of counts: "3", or the range "3--10" when points differ."""
+    lo, hi = min(counts), max(counts)
+    return str(lo) if lo == hi else f"{lo}--{hi}"
+
+
 # --- the static series: per point, the packings that are its replicates -------------------------------------
 def static_points():
-    """[{series, point, rho_hint, stems}]: every point of figs 1-5 and the entropy figure."""
+    """[{series, point, stems}]: every point of figs 1-5 and the entropy figure. A point's replicates are its
+    series' count, or what static.replicates_at gives it (keyed "series:point", as precision.tsv names it)."""
     n = S["n"]
-    pts = []
-    for g in S["ls_jammed"]["rates"]:
-        pts.append(dict(series="ls_jammed", point=fmt(g),
-                        stems=[ls_stem(n, g, r) for r in reps(S["ls_jammed"]["replicates"])]))
+    settings = [("ls_jammed", fmt(g), lambda r, g=g: ls_stem(n, g, r), S["ls_jammed"]["replicates"], None)
+                for g in S["ls_jammed"]["rates"]]
     a = S["ls_arrested"]
-    for phi in a["fractions"]:
-        pts.append(dict(series="ls_arrested", point=fmt(phi),
-                        stems=[lsa_stem(n, a["rate"], phi, r) for r in reps(a["replicates"])]))
-    for c in S["jt"]["contractions"]:
-        pts.append(dict(series="jt", point=fmt(c),
-                        stems=[jt_stem(S["jt"]["n"], c, r) for r in reps(S["jt"]["replicates"])]))
+    settings += [("ls_arrested", fmt(phi), lambda r, phi=phi: lsa_stem(n, a["rate"], phi, r), a["replicates"],
+                  None) for phi in a["fractions"]]
+    jt = S["jt"]
+    settings += [("jt", fmt(c), lambda r, c=c: jt_stem(jt["n"], c, r), jt["replicates"], None)
+                 for c in jt["contractions"]]
+    if "annealed" in jt:
+        f = jt["annealed"]["initial_fraction"]
+        settings += [("jt", f"{fmt(c)}@{fmt(f)}", lambda r, c=c: jt_stem(jt["n"], c, r, f), jt["replicates"],
+                      f"{fmt(c)}, phi0={fmt(f)}") for c in jt["annealed"]["contractions"]]
+    at = counts_at(S.get("replicates_at", {}), [f"{s}:{p}" for s, p, _, _, _ in settings], "static.replicates_at")
+    pts = []
+    for series, point, stem, count, label in settings:
+        pt = dict(series=series, point=point, stems=[stem(r) for r in reps(at.get(f"{series}:{point}", count))])
+        if label:
+            pt["label"] = label
+        pts.append(pt)
     pts.append(dict(series="poisson", point="0",
                     stems=[poisson_stem(S["poisson"]["n"], r) for r in reps(S["poisson"]["replicates"])]))
     for name in PRESENT:
         pts.append(dict(series="experiment", point=name, stems=[exp_stem(name)]))
     return pts
+
+
+def series_replicates(series):
+    """The replicate counts of a series' points (the paper quotes them)."""
+    return [len(p["stems"]) for p in static_points() if p["series"] == series]
 
 
 def missing_points():
@@ -167,8 +198,15 @@ def distribution_stems():
 
 
 # --- global fluctuations: many independent jammed runs per (N, rate) -----------------------------------------
+def global_runs(n, g):
+    """Runs at (N, G): global.runs, or what global.runs_at gives it (keyed "N=200:G=0.001")."""
+    at = counts_at(GL.get("runs_at", {}), [f"N={m}:G={fmt(h)}" for m in GL["sizes"] for h in GL["rates"]],
+                   "global.runs_at")
+    return at.get(f"N={n}:G={fmt(g)}", GL["runs"])
+
+
 def global_points():
-    return [dict(n=n, rate=fmt(g), stems=[ls_stem(n, g, r) for r in reps(GL["runs"])])
+    return [dict(n=n, rate=fmt(g), stems=[ls_stem(n, g, r) for r in reps(global_runs(n, g))])
             for n in GL["sizes"] for g in GL["rates"]]
 
 
@@ -188,8 +226,8 @@ def speed_sets():
         out.append(dict(choice="estimator_moment", setting=str(n), quantity="k_moment", stems=stems))
         out.append(dict(choice="estimator_mle", setting=str(n), quantity="k_mle", stems=stems))
     r = SP["runs"]
-    if max(r["counts"]) > GL["runs"]:
-        sys.exit("granpack workflow: speed.runs.counts exceeds global.runs")
+    if max(r["counts"]) > global_runs(r["n"], r["rate"]):
+        sys.exit("granpack workflow: speed.runs.counts exceeds the global runs at its (N, G)")
     for m in r["counts"]:
         out.append(dict(choice="runs", setting=str(m), quantity="sigma_n_over_sqrt_n",
                         stems=[ls_stem(r["n"], r["rate"], i) for i in reps(m)]))
@@ -268,6 +306,7 @@ def _loglog(xs, ys, x):
 
 
 def cpu_seconds(kind, n, param=None, phi=None):
+    """CPU seconds of one job; phi: the arrest fraction (lsa) or the initial fraction (annealed jt)."""
     c = config["cost"]
     if kind == "ls":
         return n * _loglog(c["ls_jammed"]["rates"], c["ls_jammed"]["seconds_per_grain"], param)
@@ -276,7 +315,8 @@ def cpu_seconds(kind, n, param=None, phi=None):
         per = _loglog(a["fractions"], a["seconds_per_grain"], phi)
         return n * per * a["rate"] / param
     if kind == "jt":
-        return n * _loglog(c["jt"]["contractions"], c["jt"]["seconds_per_grain"], param)
+        t = c["jt_annealed"] if phi is not None else c["jt"]
+        return n * _loglog(t["contractions"], t["seconds_per_grain"], param)
     if kind == "voronoi":
         return n * c["voronoi_seconds_per_grain"]
     if kind == "cna":
@@ -347,12 +387,13 @@ def stability_sums():
 def paper_sizes():
     """The sizes of this profile, as the paper quotes them (numbers.tex)."""
     return {"static_n": S["n"], "jammed_rates": len(S["ls_jammed"]["rates"]),
-            "jammed_replicates": S["ls_jammed"]["replicates"],
+            "jammed_replicates": count_text(series_replicates("ls_jammed")),
             "rate_fastest": fmt(max(S["ls_jammed"]["rates"])), "rate_slowest": fmt(min(S["ls_jammed"]["rates"])),
             "arrested_rate": fmt(S["ls_arrested"]["rate"]), "arrested_points": len(S["ls_arrested"]["fractions"]),
-            "arrested_replicates": S["ls_arrested"]["replicates"], "jt_n": S["jt"]["n"],
-            "jt_packings": len(S["jt"]["contractions"]) * S["jt"]["replicates"], "poisson_n": S["poisson"]["n"],
-            "poisson_samples": S["poisson"]["replicates"], "global_runs": GL["runs"],
+            "arrested_replicates": count_text(series_replicates("ls_arrested")), "jt_n": S["jt"]["n"],
+            "jt_packings": sum(series_replicates("jt")), "poisson_n": S["poisson"]["n"],
+            "poisson_samples": S["poisson"]["replicates"],
+            "global_runs": count_text([len(p["stems"]) for p in global_points()]),
             "global_n_min": min(GL["sizes"]), "global_n_max": max(GL["sizes"]), "global_rates": len(GL["rates"]),
             "cutoff": fmt(config["cna"]["cutoff"]), "cutoff_min": fmt(min(config["cna"]["sweep"])),
             "cutoff_max": fmt(max(config["cna"]["sweep"])), "vmin": f"{config['vmin']:.6f}",
@@ -388,7 +429,8 @@ def expected_rows():
         "figures/fig6_sigmaN.tsv": n_global + local, "figures/fig7_global.tsv": n_global + local,
         "figures/fig_stability.tsv": stab,
         "results/tables/stability.tsv": stab + len(PRESENT),
-        "results/tables/precision.tsv": len(config["precision"]),
+        "results/tables/precision.tsv": len(config["precision"])
+        + (5 if "precision_above_rcp" in config else 0),  # one more row per static figure (fig1..fig5)
         "figures/fig_volumes.tsv": 48 * len(distribution_stems())
         + len([m for m in MISSING if f"exp:{m}" in S["distributions"]]),
     }
@@ -411,6 +453,9 @@ def cost_rows():
         elif kind == "lsa":
             add("generate ls (arrested)", f"N={n} G={parts[2][1:]}",
                 cpu_seconds("lsa", n, float(parts[2][1:]), float(parts[3][3:])))
+        elif kind == "jt" and parts[2].startswith("f"):
+            add("generate jt (annealed)", f"N={n} C={parts[3][1:]} phi0={parts[2][1:]}",
+                cpu_seconds("jt", n, float(parts[3][1:]), float(parts[2][1:])))
         elif kind == "jt":
             add("generate jt", f"N={n} C={parts[2][1:]}", cpu_seconds("jt", n, float(parts[2][1:])))
     for stem in voronoi_stems():

@@ -91,6 +91,36 @@ rule generate_jt:
         " --out {output.h5} --json 2> {log}"
 
 
+rule generate_jt_annealed:
+    """Modified Jodrey-Tory packing at contraction rate C from the initial nominal fraction f (above the
+    generator's 0.74): longer in the overjammed phase, where the pack anneals and crystallites form."""
+    input:
+        granpack=GRANPACK,
+    output:
+        h5="results/packings/jt/n{n}/f{phi}/c{c}/r{rep}.h5",
+        json="results/packings/jt/n{n}/f{phi}/c{c}/r{rep}.json",
+        sums="results/sha256/packings/jt/n{n}/f{phi}/c{c}/r{rep}.sha256",
+        timing="results/timing/generate/jt/n{n}/f{phi}/c{c}/r{rep}.json",
+        rusage="results/timing/rusage/jt/n{n}/f{phi}/c{c}/r{rep}.tsv",
+    log:
+        "results/logs/packings/jt/n{n}/f{phi}/c{c}/r{rep}.log",
+    benchmark:
+        "results/timing/benchmarks/packings/jt/n{n}/f{phi}/c{c}/r{rep}.tsv"
+    wildcard_constraints:
+        **WILDCARDS,
+    params:
+        job=JOB,
+        seed=lambda w: seed(f"jt/n{w.n}/f{w.phi}/c{w.c}/r{w.rep}"),
+    resources:
+        mem_mb=lambda w: memory_mb("jt", int(w.n)),
+        runtime=lambda w: runtime_min("jt", int(w.n), float(w.c), float(w.phi)),
+    shell:
+        "{params.job} --stdout {output.json} --timing {output.timing} --rusage {output.rusage}"
+        " --seal {output.sums} --sealed {output.h5} --sealed {output.json} --"
+        " {input.granpack} generate jt --n {wildcards.n} --seed {params.seed} --contraction {wildcards.c}"
+        " --initial-fraction {wildcards.phi} --out {output.h5} --json 2> {log}"
+
+
 rule generate_poisson:
     """Poisson points: the rho -> 0 limit of k (Gilbert 1962: 5.586)."""
     input:

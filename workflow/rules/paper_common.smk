@@ -81,7 +81,29 @@ def _provenance_spec():
              "static/jt_contractions": sorted(S["jt"]["contractions"], reverse=True),
              "global/sizes": sorted(GL["sizes"]), "global/rates": sorted(GL["rates"], reverse=True),
              "cna/sweep": sorted(config["cna"]["sweep"]), "finney/margin": [config["voronoi"]["margin"]]}
-    return dict(profile=PROFILE, seed=config["seed"], lists=lists, values={}, figures=figures)
+    values = {"static/jt_annealed": ""}
+    if "annealed" in S["jt"]:
+        an = S["jt"]["annealed"]
+        lists["static/jt_annealed_contractions"] = sorted(an["contractions"], reverse=True)
+        values["static/jt_annealed"] = (
+            " The slowest, at $C=\\gpm{static/jt_annealed_contractions}$, started from $\\phi_{\\rm out}="
+            + fmt(an["initial_fraction"]) + "$ instead: longer in the overjammed phase, where the stirring anneals"
+            " the pack, they end polycrystalline, above RCP, with a crystal content that differs from seed to seed"
+            " (Section~\\ref{sec:speed}).")
+    values["precision/above_rcp"] = ""
+    if "precision_above_rcp" in config:
+        pa = config["precision_above_rcp"]
+        values["precision/above_rcp"] = (
+            " Above RCP the packings are polycrystalline, and at the static $N$ their crystal content is a matter"
+            " of nucleation: replicates of one setting differ by more than the disordered packings differ across"
+            " the whole jammed range. There a figure needs to resolve its change from the RCP level (the mean"
+            f" of the points with $\\rho\\in[{pa['level'][0]:g},{pa['level'][1]:g}]$), not the fine resolution"
+            " of the disordered range: the rows \\emph{above RCP} of the table ask, for the points with"
+            f" $\\rho>{pa['from']:g}$, for an error of at most ${pa['se_of_change']:.3g}$ of the figure's change"
+            " there, the median over those points of their distance from the RCP level (a change of three errors"
+            " is what the claims call sharp; the median, because a quantity need not move the same way in every"
+            " polycrystal).")
+    return dict(profile=PROFILE, seed=config["seed"], lists=lists, values=values, figures=figures)
 
 
 PAPER_PROVENANCE = _provenance_spec()

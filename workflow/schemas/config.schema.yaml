@@ -120,12 +120,26 @@ properties:
       fig5_chi: {$ref: "#/$defs/target"}
       fig6_sigmaN: {$ref: "#/$defs/target"}
       fig7_global: {$ref: "#/$defs/target"}
+  precision_above_rcp:
+    type: object
+    additionalProperties: false
+    required: [from, level, se_of_change]
+    properties:
+      from: {$ref: "#/$defs/fraction"}
+      level: {type: array, items: {$ref: "#/$defs/fraction"}, minItems: 2, maxItems: 2}
+      se_of_change: {type: number, exclusiveMinimum: 0, maximum: 1}
   static:
     type: object
     additionalProperties: false
     required: [n, ls_jammed, ls_arrested, jt, poisson, distributions]
     properties:
       n: {$ref: "#/$defs/size"}
+      # Replicates at single points instead of their series' count, keyed as results/tables/precision.tsv
+      # names them ("ls_jammed:0.001", "jt:0.01", "jt:3e-06@0.85"); every key must name a point of the profile.
+      replicates_at:
+        type: object
+        propertyNames: {pattern: "^(ls_jammed|ls_arrested|jt):[0-9.e+-]+(@[0-9.]+)?$"}
+        additionalProperties: {type: integer, minimum: 2}
       ls_jammed:
         type: object
         additionalProperties: false
@@ -147,8 +161,15 @@ properties:
         required: [n, contractions, replicates]
         properties:
           n: {$ref: "#/$defs/size"}
-          contractions: {$ref: "#/$defs/rates"}
+          contractions: {$ref: "#/$defs/rates"}        # from the generator's initial fraction (0.74)
           replicates: {type: integer, minimum: 2}
+          annealed:                                    # more contractions, from a higher initial fraction
+            type: object
+            additionalProperties: false
+            required: [initial_fraction, contractions]
+            properties:
+              initial_fraction: {type: number, exclusiveMinimum: 0.74, maximum: 1}
+              contractions: {$ref: "#/$defs/rates"}
       poisson:
         type: object
         additionalProperties: false
@@ -158,7 +179,7 @@ properties:
           replicates: {type: integer, minimum: 2}
       distributions:
         type: array
-        items: {type: string, pattern: "^(poisson|ls_jammed:[0-9.e+-]+|ls_arrested:[0-9.e+-]+|jt:[0-9.e+-]+|exp:[a-z0-9_]+)$"}
+        items: {type: string, pattern: "^(poisson|ls_jammed:[0-9.e+-]+|ls_arrested:[0-9.e+-]+|jt:[0-9.e+-]+(@[0-9.]+)?|exp:[a-z0-9_]+)$"}
   global:
     type: object
     additionalProperties: false
@@ -167,6 +188,12 @@ properties:
       sizes: {$ref: "#/$defs/sizes"}
       rates: {$ref: "#/$defs/rates"}
       runs: {type: integer, minimum: 3}
+      # Runs at single (N, G) instead of `runs`, keyed as results/tables/precision.tsv names them
+      # ("N=200:G=0.001"); every key must name a point of the profile.
+      runs_at:
+        type: object
+        propertyNames: {pattern: "^N=[0-9]+:G=[0-9.e+-]+$"}
+        additionalProperties: {type: integer, minimum: 3}
   speed:
     type: object
     additionalProperties: false
@@ -199,8 +226,8 @@ properties:
   cost:
     type: object
     additionalProperties: false
-    required: [ls_jammed, ls_arrested, jt, voronoi_seconds_per_grain, cna_seconds_per_grain, memory_mb,
-               runtime_safety]
+    required: [ls_jammed, ls_arrested, jt, jt_annealed, voronoi_seconds_per_grain, cna_seconds_per_grain,
+               memory_mb, runtime_safety]
     properties:
       ls_jammed:
         type: object
@@ -222,6 +249,14 @@ properties:
         additionalProperties: false
         required: [contractions, seconds_per_grain]
         properties:
+          contractions: {$ref: "#/$defs/rates"}
+          seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
+      jt_annealed:
+        type: object
+        additionalProperties: false
+        required: [initial_fraction, contractions, seconds_per_grain]
+        properties:
+          initial_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
           contractions: {$ref: "#/$defs/rates"}
           seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
       voronoi_seconds_per_grain: {type: number, exclusiveMinimum: 0}

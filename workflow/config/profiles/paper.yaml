@@ -12,13 +12,22 @@ precision:
   fig6_sigmaN:  {quantity: sigma_v(N)/sqrt(N), se: 0.05, relative: true}
   fig7_global:  {quantity: k_glob/N, se: 0.1, relative: true}
 
+# Polycrystalline points (rho above the RCP claims' interval) checked apart: as in the default profile.
+precision_above_rcp: {from: 0.655, level: [0.635, 0.655], se_of_change: 0.333}
+
 static:
   n: 10000
   ls_jammed:
     rates: [500.0, 50.0, 5.0, 0.5, 0.05, 0.0232, 0.01, 0.005, 0.0032, 0.002, 0.001, 0.0003, 0.0001, 0.00003, 0.00001]
     replicates: 3
   ls_arrested: {rate: 0.001, fractions: [0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.53, 0.55], replicates: 3}
-  jt:          {n: 10000, contractions: [0.01, 0.001, 0.0001, 0.00003, 0.00001], replicates: 5}
+  jt:
+    n: 10000
+    contractions: [0.01, 0.001, 0.0001, 0.00003, 0.00001]
+    replicates: 5
+    # Above RCP (README, "granpack generate jt"): at N = 10^4 the pack crystallizes more slowly than at 2000
+    # (PHI0 0.85: C = 1e-5 -> 0.651, 3e-6 -> 0.657 in 219 s, one seed each); slower settings by extrapolation.
+    annealed: {initial_fraction: 0.85, contractions: [3.0e-6, 2.0e-6, 1.0e-6]}
   poisson:     {n: 100000, replicates: 10}
   distributions: [poisson, ls_arrested:0.3, ls_jammed:500.0, ls_jammed:0.0032, jt:0.00001, exp:finney1970]
 
