@@ -173,7 +173,10 @@ def write_provenance(path):
               "global/sizes": "200, 1000, 10^{4}", "global/rates": "500,\\ldots,5\\times10^{-4}",
               "cna/sweep": "1.05,\\ldots,1.4", "finney/margin": "2", "finney/interior": "1000",
               "finney/grains": "2000", "finney/overlap_percent": "1.0",
-              "seed": "0"}
+              "seed": "0",
+              # Sentences a profile adds only when it has annealed JT points or above-RCP precision rows
+              # (empty here, as in the smoke profile).
+              "static/jt_annealed": "", "precision/above_rcp": ""}
     for f in FIGURES:
         values.update({f"fig/{f}/profile": "synthetic-fixture", f"fig/{f}/sizes": "no packings (synthetic)",
                        f"fig/{f}/seeds": "none", f"fig/{f}/cpu": "0\\,s"})
