@@ -8,7 +8,9 @@
 // bucket(t) = floor(t / w) never decreases as t grows, so everything outside the heap is strictly later than
 // everything in it: the top is the same particle the binary heap would give, and the runs are bit-identical.
 // When the heap runs empty the next non-empty bucket is moved into it. An update is an unlink and a push
-// (one list head, a few stores), where a heap update walks O(log N) random levels.
+// (one list head, a few stores), where a heap update walks O(log N) random levels. Measured (README, "Engine"):
+// twice as fast per update on recorded traces, but in the engine its nodes miss the cache as the heap's lower
+// levels do: ~8% faster whole jams at N = 1e4, no gain at 1e5. So it is an alternative, not the default.
 //
 // w is tuned from the measured time between processed events (an update of the top particle counts as one),
 // a few events per bucket: at each reset from the previous cycle, and, in the first cycle, once 3n events
@@ -65,6 +67,10 @@ class CalendarQueue {
   void heap_remove(std::uint32_t k);
   void heap_fix(std::size_t k);  // the entry at k changed its key
   void list_push(std::uint32_t i, std::int64_t b);
+  void insert(std::uint32_t i, std::int64_t b) {  // i, in no structure now, at bucket b
+    if (b <= current_) heap_push(i);
+    else list_push(i, b);
+  }
   void unlink(std::uint32_t i);
   void settle();      // refill an empty heap from the next bucket
   void redistribute(); // move overflow entries that now fall within the ring
@@ -127,8 +133,7 @@ inline void CalendarQueue::update(std::uint32_t i, double t) {
   } else {
     unlink(i);
     nd.time = t;
-    if (b <= current_) heap_push(i);
-    else list_push(i, b);
+    insert(i, b);
   }
   if (processed) {
     ++processed_;
@@ -246,12 +251,7 @@ inline void CalendarQueue::redistribute() {
   overflow_count_ = 0;
   while (k != kNil) {
     const std::uint32_t next = node_[k].a;
-    const std::int64_t b = bucket(node_[k].time);
-    if (b < current_) {
-      heap_push(k);  // cannot happen (overflow entries are at or past the old horizon); kept for safety
-    } else {
-      list_push(k, b);
-    }
+    insert(k, bucket(node_[k].time));
     k = next;
   }
 }
@@ -275,8 +275,7 @@ inline void CalendarQueue::retune(double width) {
   horizon_ = current_ + std::int64_t(mask_ + 1);
   for (std::uint32_t k : all) {
     const std::int64_t b = bucket(node_[k].time);
-    if (b <= current_) heap_push(k);
-    else list_push(k, b);
+    insert(k, b);
   }
   if (heap_.empty()) settle();
 }
