@@ -33,6 +33,7 @@ class CalendarQueue {
   std::uint32_t top() const { return heap_[0].id; }
   double top_time() const { return heap_[0].time; }
   double time(std::uint32_t i) const { return node_[i].time; }
+  void prefetch(std::uint32_t i) const { __builtin_prefetch(&node_[i]); }
   void update(std::uint32_t i, double t);
 
   // Diagnostics (tests, benchmarks): the bucket width (0 while untuned) and the entries outside the heap.

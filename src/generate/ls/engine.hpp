@@ -122,7 +122,7 @@ class Engine {
     const Body& b = body_[slot_[i]];
     return {b.v[0], b.v[1], b.v[2]};
   }
-  std::uint32_t cell_of(std::size_t i) const { return cell_[slot_[i]]; }
+  std::uint32_t cell_of(std::size_t i) const { return state_[slot_[i]].cell; }
   const CellList& cells() const { return cells_; }
 
   // The smallest centre distance over all pairs and images at now() (box units), via the cell list.
@@ -152,17 +152,23 @@ class Engine {
   void process_collision(std::uint32_t i, CycleReport& report);
   void process_transfer(std::uint32_t i);
 
-  // The per-particle arrays are read at random: on huge pages (util/huge_pages.hpp).
+  // The per-particle arrays are read at random: on huge pages (util/huge_pages.hpp). Everything of a particle
+  // but its motion shares one cache line, so that an event touches three lines of it (body, state, list),
+  // not six.
+  struct alignas(64) ParticleState {
+    BoundingSphere sphere;             // with neighbour lists
+    PendingEvent event;
+    std::array<std::int16_t, 3> coord; // cell coordinates
+    std::uint32_t cell;                // flat cell index
+    std::uint32_t original;            // internal index -> original index
+  };
+  static_assert(sizeof(ParticleState) == 64);
   HugePageVector<Body> body_;
-  HugePageVector<PendingEvent> event_;
-  HugePageVector<std::uint32_t> cell_;                 // flat cell index
-  HugePageVector<std::array<std::int16_t, 3>> coord_;  // cell coordinates
-  HugePageVector<std::uint32_t> original_;             // internal index -> original index
-  HugePageVector<std::uint32_t> slot_;                 // original index -> internal index
+  HugePageVector<ParticleState> state_;
+  HugePageVector<std::uint32_t> slot_;  // original index -> internal index
   CellList cells_;
   Calendar calendar_;
   bool lists_ = false;
-  HugePageVector<BoundingSphere> sphere_;
   // predict_cells' gathered candidates (27 cells' worth; grows with the cell capacity).
   struct Candidate {
     std::uint32_t j;

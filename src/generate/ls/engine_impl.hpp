@@ -45,8 +45,8 @@ inline bool cannot_beat(double a, double b, double c, double limit) {
 template <class Calendar>
 Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius,
                          double growth_rate, int cells_per_side)
-    : body_(positions.size()), event_(positions.size()), cell_(positions.size()), coord_(positions.size()),
-      original_(positions.size()), slot_(positions.size()), cells_(cells_per_side, positions.size()), r0_(radius),
+    : body_(positions.size()), state_(positions.size()), slot_(positions.size()), cells_(cells_per_side, positions.size()),
+      r0_(radius),
       growth_rate_(growth_rate) {
   if (positions.size() != velocities.size() || positions.size() < 2 || positions.size() >= (1u << 31))
     throw std::logic_error("Engine: need matching positions and velocities, 2 <= n < 2^31");
@@ -56,13 +56,13 @@ Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<V
       if (!(positions[i][k] >= 0.0 && positions[i][k] < 1.0)) throw std::logic_error("Engine: position outside [0,1)");
       b.x[k] = positions[i][k];
       b.v[k] = velocities[i][k];
-      coord_[i][k] = std::int16_t(cells_.coordinate(b.x[k]));
+      state_[i].coord[k] = std::int16_t(cells_.coordinate(b.x[k]));
     }
     b.t = 0;
     b.event_time = 0;
-    cell_[i] = cells_.index(coord_[i][0], coord_[i][1], coord_[i][2]);
-    original_[i] = slot_[i] = std::uint32_t(i);
-    cells_.insert(std::uint32_t(i), cell_[i]);
+    state_[i].cell = cells_.index(state_[i].coord[0], state_[i].coord[1], state_[i].coord[2]);
+    state_[i].original = slot_[i] = std::uint32_t(i);
+    cells_.insert(std::uint32_t(i), state_[i].cell);
   }
 }
 
@@ -70,42 +70,33 @@ template <class Calendar>
 void Engine<Calendar>::reorder_by_cell() {
   const std::size_t n = body_.size();
   std::vector<std::uint32_t> start(cells_.cell_count() + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++start[cell_[i] + 1];
+  for (std::size_t i = 0; i < n; ++i) ++start[state_[i].cell + 1];
   for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
   std::vector<std::uint32_t> order(n);  // new index -> old index
-  for (std::uint32_t i = 0; i < n; ++i) order[start[cell_[i]]++] = i;
+  for (std::uint32_t i = 0; i < n; ++i) order[start[state_[i].cell]++] = i;
   HugePageVector<Body> body(n);
-  HugePageVector<std::uint32_t> cell(n), original(n);
-  HugePageVector<std::array<std::int16_t, 3>> coord(n);
+  HugePageVector<ParticleState> state(n);
   for (std::size_t k = 0; k < n; ++k) {
     body[k] = body_[order[k]];
-    cell[k] = cell_[order[k]];
-    coord[k] = coord_[order[k]];
-    original[k] = original_[order[k]];
-    slot_[original[k]] = std::uint32_t(k);
+    state[k] = state_[order[k]];
+    slot_[state[k].original] = std::uint32_t(k);
   }
   if (lists_) {
     std::vector<std::uint32_t> renumber(n);
     for (std::uint32_t k = 0; k < n; ++k) renumber[order[k]] = k;
-    HugePageVector<BoundingSphere> sphere(n);
     HugePageVector<ListLine> lines(list_.size());
     for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t o = order[k];
-      sphere[k] = sphere_[o];
-      const std::uint32_t* from = list_of(o);
+      const std::uint32_t* from = list_of(order[k]);
       std::uint32_t* to = lines[0].word + k * list_stride_;
       to[0] = from[0];
       for (std::uint32_t q = 1; q <= from[0]; ++q) to[q] = renumber[from[q]];
     }
-    sphere_.swap(sphere);
     list_.swap(lines);
   }
   body_.swap(body);
-  cell_.swap(cell);
-  coord_.swap(coord);
-  original_.swap(original);
+  state_.swap(state);
   cells_.clear();
-  for (std::uint32_t k = 0; k < n; ++k) cells_.insert(k, cell_[k]);
+  for (std::uint32_t k = 0; k < n; ++k) cells_.insert(k, state_[k].cell);
 }
 
 template <class Calendar>
@@ -118,7 +109,7 @@ void Engine<Calendar>::advance(std::uint32_t i) {
 
 template <class Calendar>
 void Engine<Calendar>::schedule(std::uint32_t i, double t, EventKind kind, std::uint32_t partner, std::uint8_t code) {
-  event_[i] = {partner, kind, code};
+  state_[i].event = {partner, kind, code};
   body_[i].event_time = t;
   calendar_.update(i, t);
 }
@@ -127,7 +118,7 @@ template <class Calendar>
 double Engine<Calendar>::transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const {
   const Body& bi = body_[i];
   const double w = cells_.width();
-  const auto& ci = coord_[i];
+  const auto& ci = state_[i].coord;
   double best = kNever;
   for (int k = 0; k < 3; ++k) {
     double tk;
@@ -150,8 +141,9 @@ double Engine<Calendar>::transfer_time(std::uint32_t i, const double xi[3], std:
 template <class Calendar>
 void Engine<Calendar>::steal(std::uint32_t i, std::uint32_t j, double t, std::uint8_t image) {
   // j's old partner (if any, and not i) is left with a check at its old time.
-  PendingEvent& ej = event_[j];
-  if (ej.kind == EventKind::kCollision && ej.partner != i) event_[ej.partner].kind = EventKind::kCheck;
+  calendar_.prefetch(j);  // j's calendar entry loads while its state line does
+  PendingEvent& ej = state_[j].event;
+  if (ej.kind == EventKind::kCollision && ej.partner != i) state_[ej.partner].event.kind = EventKind::kCheck;
   schedule(j, t, EventKind::kCollision, i, opposite_image(image));
   schedule(i, t, EventKind::kCollision, j, image);
 }
@@ -163,7 +155,7 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   const double dti = t0 - bi.t;
   const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
   const int n = cells_.per_side();
-  const auto& ci = coord_[i];
+  const auto& ci = state_[i].coord;
 
   // Collisions with the particles of the 27 neighbour cells (and their images). Three passes, so that the
   // memory latency is paid once per pass rather than once per candidate (at N = 1e5 the bodies do not fit in
@@ -239,7 +231,7 @@ bool Engine<Calendar>::face_before(std::uint32_t i, const double xi[3], double t
   // margin of 1e-12 tau keeps rounding on the safe side (then the exact time decides).
   const Body& b = body_[i];
   const double w = cells_.width();
-  const auto& ci = coord_[i];
+  const auto& ci = state_[i].coord;
   for (int k = 0; k < 3; ++k) {
     const double v = b.v[k];
     const double dist = v > 0 ? double(ci[k] + 1) * w - xi[k] : xi[k] - double(ci[k]) * w;
@@ -253,7 +245,7 @@ bool Engine<Calendar>::exit_before(std::uint32_t i, const double xi[3], double t
   // f(t) = |D + v t|^2 - (M - G t)^2 is negative at 0; if it is convex (|v| >= G) and still clearly negative
   // at tau with margin left, the core stays inside on [0, tau]. Otherwise the exact time decides.
   const Body& b = body_[i];
-  const BoundingSphere& s = sphere_[i];
+  const BoundingSphere& s = state_[i].sphere;
   const double g = growth_rate_;
   const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
   const double left = s.rho - radius() - g * tau;
@@ -276,7 +268,7 @@ double Engine<Calendar>::exit_time(std::uint32_t i, const double xi[3]) const {
   // The core (centre x(t), radius r(t)) leaves the bounding sphere when |x - c| = rho - r(t): with
   // D = x - c, M = rho - r now, |D + v tau| = M - G tau, a quadratic with f(0) = |D|^2 - M^2 <= 0.
   const Body& b = body_[i];
-  const BoundingSphere& s = sphere_[i];
+  const BoundingSphere& s = state_[i].sphere;
   const double g = growth_rate_;
   const double d[3] = {xi[0] - s.c[0], xi[1] - s.c[1], xi[2] - s.c[2]};
   const double m = s.rho - radius();
@@ -295,11 +287,8 @@ double Engine<Calendar>::exit_time(std::uint32_t i, const double xi[3]) const {
 template <class Calendar>
 void Engine<Calendar>::prefetch_for_prediction(std::uint32_t i) const {
   __builtin_prefetch(&body_[i]);
-  __builtin_prefetch(&coord_[i]);
-  if (lists_) {
-    __builtin_prefetch(list_of(i));
-    __builtin_prefetch(&sphere_[i]);
-  }
+  __builtin_prefetch(&state_[i]);
+  if (lists_) __builtin_prefetch(list_of(i));
 }
 
 template <class Calendar>
@@ -335,6 +324,7 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
       best = t;
       partner = j;
       found = true;
+      __builtin_prefetch(&state_[j]);  // steal() reads the partner's pending event
     }
   }
   // Transfer and exit, computed exactly only if they may come before the collision found.
@@ -403,11 +393,11 @@ void Engine<Calendar>::rebuild_list(std::uint32_t i) {
   for (std::uint32_t k = 1; k <= old[0]; ++k) list_remove(old[k], i);
   old[0] = 0;
   advance(i);
-  BoundingSphere& si = sphere_[i];
+  BoundingSphere& si = state_[i].sphere;
   for (int k = 0; k < 3; ++k) si.c[k] = body_[i].x[k];
   si.rho = radius() + skin();
   const int n = cells_.per_side();
-  const auto& ci = coord_[i];
+  const auto& ci = state_[i].coord;
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
@@ -417,7 +407,7 @@ void Engine<Calendar>::rebuild_list(std::uint32_t i) {
         for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
           const std::uint32_t j = members[s];
           if (j == i) continue;
-          const BoundingSphere& sj = sphere_[j];
+          const BoundingSphere& sj = state_[j].sphere;
           double d2 = 0;
           for (int k = 0; k < 3; ++k) {
             const double d = nearest(si.c[k] - sj.c[k]);
@@ -437,19 +427,18 @@ template <class Calendar>
 bool Engine<Calendar>::use_neighbour_lists() {
   if (cells_.per_side() < 3 || !(skin() > 1e-3 * cells_.width())) return false;
   const std::size_t n = body_.size();
-  sphere_.resize(n);
   list_.assign(n * list_stride_ / 16, ListLine{});
   const double rho = radius() + skin();
   for (std::uint32_t i = 0; i < n; ++i) {
     advance(i);
-    for (int k = 0; k < 3; ++k) sphere_[i].c[k] = body_[i].x[k];
-    sphere_[i].rho = rho;
+    for (int k = 0; k < 3; ++k) state_[i].sphere.c[k] = body_[i].x[k];
+    state_[i].sphere.rho = rho;
   }
   // Every pair once (j > i): each cell pair within reach is met once per image, and with >= 3 cells per side
   // the nearest image is the only one within reach.
   const int nc = cells_.per_side();
   for (std::uint32_t i = 0; i < n; ++i) {
-    const auto& ci = coord_[i];
+    const auto& ci = state_[i].coord;
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
@@ -460,7 +449,7 @@ bool Engine<Calendar>::use_neighbour_lists() {
             if (j <= i) continue;
             double d2 = 0;
             for (int k = 0; k < 3; ++k) {
-              const double d = nearest(sphere_[i].c[k] - sphere_[j].c[k]);
+              const double d = nearest(state_[i].sphere.c[k] - state_[j].sphere.c[k]);
               d2 += d * d;
             }
             const double reach = 2.0 * rho * (1.0 + 1e-12);
@@ -477,10 +466,10 @@ bool Engine<Calendar>::use_neighbour_lists() {
 
 template <class Calendar>
 void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
-  const std::uint32_t j = event_[i].partner;
+  const std::uint32_t j = state_[i].event.partner;
   prefetch_for_prediction(j);
   double m[3];
-  image_offset(event_[i].code, m);
+  image_offset(state_[i].event.code, m);
   advance(i);
   advance(j);
   Body& bi = body_[i];
@@ -508,7 +497,7 @@ void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
   if (out.recovered) ++counters_.recoveries;
   // The partner's pending event is now a check at this instant (so i cannot pick it again now); both
   // re-predict, i first, as in the reference.
-  event_[j].kind = EventKind::kCheck;
+  state_[j].event.kind = EventKind::kCheck;
   if (lists_) prefetch_neighbours(j);  // j's list line was asked for on entry; its neighbours load meanwhile
   predict(i);
   predict(j);
@@ -517,20 +506,20 @@ void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
 template <class Calendar>
 void Engine<Calendar>::process_transfer(std::uint32_t i) {
   advance(i);
-  const int axis = event_[i].code / 2;
-  const bool up = event_[i].code % 2 == 1;
+  const int axis = state_[i].event.code / 2;
+  const bool up = state_[i].event.code % 2 == 1;
   const int n = cells_.per_side();
-  int c = coord_[i][axis] + (up ? 1 : -1);
+  int c = state_[i].coord[axis] + (up ? 1 : -1);
   if (c == n || c < 0) {
     const double shift = c == n ? -1.0 : 1.0;
     c = c == n ? 0 : n - 1;
     body_[i].x[axis] += shift;
-    if (lists_) sphere_[i].c[axis] += shift;
+    if (lists_) state_[i].sphere.c[axis] += shift;
   }
-  cells_.remove(i, cell_[i]);
-  coord_[i][axis] = std::int16_t(c);
-  cell_[i] = cells_.index(coord_[i][0], coord_[i][1], coord_[i][2]);
-  cells_.insert(i, cell_[i]);
+  cells_.remove(i, state_[i].cell);
+  state_[i].coord[axis] = std::int16_t(c);
+  state_[i].cell = cells_.index(state_[i].coord[0], state_[i].coord[1], state_[i].coord[2]);
+  cells_.insert(i, state_[i].cell);
   ++counters_.transfers;
   predict(i);
 }
@@ -549,12 +538,12 @@ CycleReport Engine<Calendar>::run(std::uint64_t max_events, double horizon) {
       report.reached_horizon = true;
       break;
     }
-    if (event_[i].kind == EventKind::kNone) {
+    if (state_[i].event.kind == EventKind::kNone) {
       report.exhausted = true;
       break;
     }
     now_ = t;
-    switch (event_[i].kind) {
+    switch (state_[i].event.kind) {
       case EventKind::kCollision: process_collision(i, report); break;
       case EventKind::kTransfer: process_transfer(i); break;
       case EventKind::kCheck:
@@ -600,7 +589,7 @@ void Engine<Calendar>::predict_all() {
   // each pair is first examined by its later particle.
   reorder_by_cell();
   for (std::uint32_t i = 0; i < body_.size(); ++i) {
-    event_[i] = {0, EventKind::kCheck, 0};
+    state_[i].event = {0, EventKind::kCheck, 0};
     body_[i].event_time = now_;
   }
   calendar_.reset(body_.size(), now_);
@@ -643,7 +632,7 @@ double Engine<Calendar>::min_distance() const {
     const Body& bi = body_[i];
     const double dti = now_ - bi.t;
     const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
-    const auto& ci = coord_[i];
+    const auto& ci = state_[i].coord;
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {

@@ -49,8 +49,19 @@ class BinaryHeapCalendar {
   double top_time() const { return heap_[0].time; }
   double time(std::uint32_t i) const { return heap_[slot_[i]].time; }
 
+  // Asks for the line an update of i reads first (its slot), so that it loads alongside the engine's own
+  // reads of i.
+  void prefetch(std::uint32_t i) const { __builtin_prefetch(&slot_[i]); }
+
   void update(std::uint32_t i, double t) {
     std::size_t k = slot_[i];
+    // A sift-up's path is known from the slot alone: ask for the first ancestors at once, while the slot's own
+    // entry loads (below the cached top levels each would be a miss, one after the other). Harmless for the
+    // top entry (no ancestors) and for a sift-down.
+    for (std::size_t a = k, level = 0; a > 0 && level < 6; ++level) {
+      a = (a - 1) / 2;
+      __builtin_prefetch(&heap_[a]);
+    }
     const double old = heap_[k].time;
     const CalendarEntry e{t, i};
     if (t < old) {
@@ -103,6 +114,7 @@ class QuaternaryHeapCalendar {
   std::uint32_t top() const { return heap_[0].id; }
   double top_time() const { return heap_[0].time; }
   double time(std::uint32_t i) const { return heap_[slot_[i]].time; }
+  void prefetch(std::uint32_t i) const { __builtin_prefetch(&slot_[i]); }
 
   void update(std::uint32_t i, double t) {
     std::size_t k = slot_[i];
@@ -155,6 +167,7 @@ class TournamentCalendar {
   std::uint32_t top() const { return node_[1].id; }
   double top_time() const { return node_[1].time; }
   double time(std::uint32_t i) const { return node_[leaves_ + i].time; }
+  void prefetch(std::uint32_t i) const { __builtin_prefetch(&node_[leaves_ + i]); }
 
   void update(std::uint32_t i, double t) {
     std::size_t k = leaves_ + i;
