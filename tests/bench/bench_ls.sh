@@ -7,7 +7,8 @@
 #    event order, so only the time differs);
 #  - target: CPU time to jam N = 1e4 at G = 0.0232 against the reference code's 43 s on this machine type
 #    (issue 3: target ratio <= 0.5, reaching phi 0.629 +- 0.004), and collisions/s against its 2.0-2.6e5;
-#  - calibration: the machine-speed loop, so that runs on other (or loaded) machines can be compared.
+#  - calibration: the machine-speed loop and the memory latency (bench_util_calibrate), so that runs on other
+#    (or loaded) machines can be compared; rates at N = 1e5 follow the latency more than the loop.
 # Env: BENCH_BIN (build/bench), ROOT. LS_BENCH_QUICK=1 skips the N = 1e5 runs.
 set -euo pipefail
 BENCH_BIN=${BENCH_BIN:-$(dirname "$0")/../../build/bench}
@@ -50,5 +51,7 @@ load=$(cut -d' ' -f1 /proc/loadavg)
 IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$("$RUN" 10000 0.0232 1)"
 awk -v phi="$phi" -v cpu="$cpu" -v cps="$cps" -v ref="$REFERENCE_CPU_SECONDS" -v refr="$REFERENCE_RATE" -v load="$load" \
   'BEGIN { printf "target\t10000\t0.0232\t0.0464\theap\tcpu_ratio_to_reference=%.3f\t%s\t\t\t%s\t%s\t\t\trate_ratio_to_reference=%.2f\t\t%s\n", cpu / ref, phi, cpu, cps, cps / refr, load }'
-calib=$("$BENCH_BIN/bench_util_calibrate" | cut -f2)
-printf 'calibration\t\t\t\t\titerations_per_second\t\t\t\t\t%s\t\t\t\t\t%s\n' "$calib" "$(cut -d' ' -f1 /proc/loadavg)"
+calib=$("$BENCH_BIN/bench_util_calibrate")
+load=$(cut -d' ' -f1 /proc/loadavg)
+printf 'calibration\t\t\t\t\titerations_per_second\t\t\t\t\t%s\t\t\t\t\t%s\n' "$(awk '$1 == "calibration_loop" {print $2}' <<< "$calib")" "$load"
+printf 'calibration\t\t\t\t\tmemory_latency_ns\t\t\t\t\t%s\t\t\t\t\t%s\n' "$(awk '$1 == "memory_latency" {print $2}' <<< "$calib")" "$load"

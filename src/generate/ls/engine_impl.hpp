@@ -74,6 +74,8 @@ void Engine<Calendar>::reorder_by_cell() {
   for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
   std::vector<std::uint32_t> order(n);  // new index -> old index
   for (std::uint32_t i = 0; i < n; ++i) order[start[state_[i].cell]++] = i;
+  // Fresh arrays every cycle, by measurement (N = 1e5, G = 0.05 jams): buffers kept between cycles gave
+  // 92-97 s against 80-88 s, and blocks mapped and unmapped with mmap 100 s (fresh pages are not all huge).
   HugePageVector<Body> body(n);
   HugePageVector<ParticleState> state(n);
   for (std::size_t k = 0; k < n; ++k) {
