@@ -21,7 +21,8 @@
 // and rebuilds are not events of the reference and are not counted in events().
 // Memory order: particles are renumbered by cell at every synchronisation (a counting sort), so the 27 cells
 // scanned by a prediction hold particles that are close in memory; the accessors below take the original
-// index. (At N = 1e4 this alone cut the CPU time to jam by ~X; see the commit log.)
+// index. Everything else of a particle (pending event, bounding sphere, cell, original index) shares one cache
+// line, so an event reads three lines of each particle it touches (body, state, list), not six.
 // Delayed updates: a particle's position is stored at its own last-event time and extrapolated when needed;
 // synchronize() brings everyone to the present and rebases the clock to zero (done every cycle, so times stay
 // O(cycle length) and keep their precision however long the run).
@@ -122,7 +123,7 @@ class Engine {
     const Body& b = body_[slot_[i]];
     return {b.v[0], b.v[1], b.v[2]};
   }
-  std::uint32_t cell_of(std::size_t i) const { return cell_[slot_[i]]; }
+  std::uint32_t cell_of(std::size_t i) const { return state_[slot_[i]].cell; }
   const CellList& cells() const { return cells_; }
 
   // The smallest centre distance over all pairs and images at now() (box units), via the cell list.
@@ -152,17 +153,22 @@ class Engine {
   void process_collision(std::uint32_t i, CycleReport& report);
   void process_transfer(std::uint32_t i);
 
-  // The per-particle arrays are read at random: on huge pages (util/huge_pages.hpp).
+  // The per-particle arrays are read at random: on huge pages (util/huge_pages.hpp). ParticleState is one
+  // line (see the header comment); at N = 1e5 this made G = 0.05 jams ~12% faster, same bytes.
+  struct alignas(64) ParticleState {
+    BoundingSphere sphere;              // with neighbour lists
+    PendingEvent event;
+    std::array<std::int16_t, 3> coord;  // cell coordinates
+    std::uint32_t cell;                 // flat cell index
+    std::uint32_t original;             // internal index -> original index
+  };
+  static_assert(sizeof(ParticleState) == 64);
   HugePageVector<Body> body_;
-  HugePageVector<PendingEvent> event_;
-  HugePageVector<std::uint32_t> cell_;                 // flat cell index
-  HugePageVector<std::array<std::int16_t, 3>> coord_;  // cell coordinates
-  HugePageVector<std::uint32_t> original_;             // internal index -> original index
-  HugePageVector<std::uint32_t> slot_;                 // original index -> internal index
+  HugePageVector<ParticleState> state_;
+  HugePageVector<std::uint32_t> slot_;  // original index -> internal index
   CellList cells_;
   Calendar calendar_;
   bool lists_ = false;
-  HugePageVector<BoundingSphere> sphere_;
   // predict_cells' gathered candidates (27 cells' worth; grows with the cell capacity).
   struct Candidate {
     std::uint32_t j;
