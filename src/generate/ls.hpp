@@ -40,8 +40,10 @@ struct LsParameters {
   // Implementation choice, not protocol: predict from neighbour lists instead of the 27 cells once the
   // reduced pressure exceeds this (jamming runs only; +inf: never). Same physics, different bookkeeping.
   double neighbour_lists_from_pressure = 10;
-  // Implementation choice (ls/event_calendar.hpp, ls/calendar_queue.hpp): same event order, same bytes.
-  LsCalendar calendar = LsCalendar::kBinaryHeap;
+  // Implementation choice (ls/event_calendar.hpp, ls/calendar_queue.hpp): same event order, same bytes. The
+  // calendar queue is the default by measurement (make bench, 2026-12-18: whole jams 12-20% faster than the
+  // binary heap at N = 1e4 and 1e5).
+  LsCalendar calendar = LsCalendar::kCalendarQueue;
 };
 
 // Checks the parameters, throwing UsageError with a one-line message.

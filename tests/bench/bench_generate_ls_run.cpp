@@ -1,5 +1,5 @@
 // One LS run timed in-process (CPU time from getrusage, so a loaded machine inflates it less than wall time):
-//   bench_generate_ls_run N G SEED [MAX_EVENTS] [--cycles]
+//   bench_generate_ls_run N G SEED [MAX_EVENTS] [--cycles] [--heap|--heap4|--tournament|--queue (default)]
 // prints one TSV row: n, growth_rate, seed, stop_reason, packing_fraction, collisions, events, transfers,
 // cpu_seconds, collisions_per_second, events_per_second, peak_rss_kb; with --cycles, first one row per cycle
 // (cycle, packing_fraction, reduced_pressure, collisions, events, cpu_seconds) to see where the work goes.
@@ -22,7 +22,7 @@ double cpu_seconds() {
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: bench_generate_ls_run N G SEED [MAX_EVENTS] [--cycles]\n");
+    std::fprintf(stderr, "usage: bench_generate_ls_run N G SEED [MAX_EVENTS] [--cycles] [--heap|--heap4|--tournament|--queue]\n");
     return 2;
   }
   granpack::LsParameters p;
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[k], "--cycles") == 0) cycles = true;
     else if (std::strcmp(argv[k], "--tournament") == 0) p.calendar = granpack::LsCalendar::kTournament;
     else if (std::strcmp(argv[k], "--queue") == 0) p.calendar = granpack::LsCalendar::kCalendarQueue;
+    else if (std::strcmp(argv[k], "--heap") == 0) p.calendar = granpack::LsCalendar::kBinaryHeap;
     else if (std::strcmp(argv[k], "--heap4") == 0) p.calendar = granpack::LsCalendar::kQuaternaryHeap;
     else if (std::strncmp(argv[k], "--lists=", 8) == 0) p.neighbour_lists_from_pressure = std::strtod(argv[k] + 8, nullptr);
     else p.max_events = std::strtoull(argv[k], nullptr, 10);

@@ -22,7 +22,7 @@ row() {  # section n g calendar-flag
   local load; load=$(cut -d' ' -f1 /proc/loadavg)
   local out; out=$("$RUN" "$n" "$g" 1 $flag)
   IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$out"
-  local cal=heap; [ "$flag" = "--tournament" ] && cal=tournament; [ "$flag" = "--queue" ] && cal=calendar_queue
+  local cal=calendar_queue; [ "$flag" = "--tournament" ] && cal=tournament; [ "$flag" = "--heap" ] && cal=heap
   awk -v s="$section" -v n="$rn" -v g="$rg" -v cal="$cal" -v reason="$reason" -v phi="$phi" -v c="$coll" \
       -v e="$events" -v cpu="$cpu" -v cps="$cps" -v eps="$eps" -v rss="$rss" -v rebuilds="$rebuilds" -v load="$load" \
       'BEGIN { printf "%s\t%s\t%s\t%g\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%.1f\t%s\t%s\n", s, n, g, 2 * g, cal, reason, phi, c, e, cpu, cps, eps, rss, c / n, rebuilds, load }'
@@ -42,15 +42,15 @@ awk -F'\t' '$3 <= 0.05 { x = log($3); y = log($14); n++; sx += x; sy += y; sxx +
   $3 >= 0.5 { plateau += $14; m++ }
   END { b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = exp((sy - b * sx) / n);
         printf "scaling\t\t<=0.05\t\t\tcollisions_per_particle=%.4g*G^%.3f\t\t\t\t\t\t\t\t%.1f\t\t\n", a, b, plateau / m }' "$rates"
-row calendar 10000 0.0232
+row calendar 10000 0.0232 --heap
 row calendar 10000 0.0232 --tournament
-row calendar 10000 0.0232 --queue
+row calendar 10000 0.0232
 
 # The target row, from a fresh run of the reference case.
 load=$(cut -d' ' -f1 /proc/loadavg)
 IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$("$RUN" 10000 0.0232 1)"
 awk -v phi="$phi" -v cpu="$cpu" -v cps="$cps" -v ref="$REFERENCE_CPU_SECONDS" -v refr="$REFERENCE_RATE" -v load="$load" \
-  'BEGIN { printf "target\t10000\t0.0232\t0.0464\theap\tcpu_ratio_to_reference=%.3f\t%s\t\t\t%s\t%s\t\t\trate_ratio_to_reference=%.2f\t\t%s\n", cpu / ref, phi, cpu, cps, cps / refr, load }'
+  'BEGIN { printf "target\t10000\t0.0232\t0.0464\tcalendar_queue\tcpu_ratio_to_reference=%.3f\t%s\t\t\t%s\t%s\t\t\trate_ratio_to_reference=%.2f\t\t%s\n", cpu / ref, phi, cpu, cps, cps / refr, load }'
 calib=$("$BENCH_BIN/bench_util_calibrate")
 load=$(cut -d' ' -f1 /proc/loadavg)
 printf 'calibration\t\t\t\t\titerations_per_second\t\t\t\t\t%s\t\t\t\t\t%s\n' "$(awk '$1 == "calibration_loop" {print $2}' <<< "$calib")" "$load"

@@ -96,6 +96,7 @@ TEST_CASE("test_generate_ls_protocol every calendar gives the same run", "[gener
   p.n = 1500;
   p.seed = 9;
   p.growth_rate = 0.05;
+  p.calendar = LsCalendar::kBinaryHeap;
   const LsResult heap = generate_ls(p);
   REQUIRE(heap.stats.stop_reason == "jammed");
   for (LsCalendar c : {LsCalendar::kCalendarQueue, LsCalendar::kTournament, LsCalendar::kQuaternaryHeap}) {

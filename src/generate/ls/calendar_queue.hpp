@@ -9,8 +9,9 @@
 // everything in it: the top is the same particle the binary heap would give, and the runs are bit-identical.
 // When the heap runs empty the next non-empty bucket is moved into it. An update is an unlink and a push
 // (one list head, a few stores), where a heap update walks O(log N) random levels. Measured (README, "Engine"):
-// twice as fast per update on recorded traces, but in the engine its nodes miss the cache as the heap's lower
-// levels do: ~8% faster whole jams at N = 1e4, no gain at 1e5. So it is an alternative, not the default.
+// twice as fast per update on recorded traces; in the engine, once a particle's state became one cache line
+// (2026-12-18), whole jams 17% faster at N = 1e4 (G = 0.0232) and 12-20% at 1e5 (G = 0.05, 500) than the
+// binary heap: the default since then (generate/ls.hpp).
 //
 // w is tuned from the measured time between processed events (an update of the top particle counts as one),
 // a few events per bucket: at each reset from the previous cycle, and, in the first cycle, once 3n events

@@ -14,7 +14,7 @@
 //    leaf's path to the root. Always log2 N steps, but each is one branch-light comparison.
 //  - CalendarQueue (calendar_queue.hpp): time buckets, O(1) per update.
 // tests/generate/test_generate_ls_calendar.cpp checks all against a sorted list; bench_generate_ls_calendar
-// times them on the engine's real update pattern, which decides the default (see engine.hpp).
+// times them on the engine's real update pattern; whole jams in make bench decided the default (generate/ls.hpp).
 #pragma once
 #include <cstdint>
 #include <limits>
