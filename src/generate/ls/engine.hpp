@@ -154,7 +154,7 @@ class Engine {
   void process_transfer(std::uint32_t i);
 
   // The per-particle arrays are read at random: on huge pages (util/huge_pages.hpp). ParticleState is one
-  // line (see the header comment); at N = 1e5 this made G = 0.05 jams ~12% faster, same bytes.
+  // line (see the header comment); at N = 1e5 this made G = 0.05 jams ~10% faster, same bytes.
   struct alignas(64) ParticleState {
     BoundingSphere sphere;              // with neighbour lists
     PendingEvent event;
