@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <utility>
 
 #include "util/huge_pages.hpp"
 #include "util/rng.hpp"

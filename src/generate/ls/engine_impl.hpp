@@ -45,9 +45,8 @@ inline bool cannot_beat(double a, double b, double c, double limit) {
 template <class Calendar>
 Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius,
                          double growth_rate, int cells_per_side)
-    : body_(positions.size()), state_(positions.size()), slot_(positions.size()), cells_(cells_per_side, positions.size()),
-      r0_(radius),
-      growth_rate_(growth_rate) {
+    : body_(positions.size()), state_(positions.size()), slot_(positions.size()),
+      cells_(cells_per_side, positions.size()), r0_(radius), growth_rate_(growth_rate) {
   if (positions.size() != velocities.size() || positions.size() < 2 || positions.size() >= (1u << 31))
     throw std::logic_error("Engine: need matching positions and velocities, 2 <= n < 2^31");
   for (std::size_t i = 0; i < positions.size(); ++i) {
