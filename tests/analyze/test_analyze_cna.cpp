@@ -326,7 +326,7 @@ TEST_CASE("test_analyze_cna crystalline fraction", "[analyze]") {
 TEST_CASE("test_analyze_cna Finney's experimental packing", "[analyze]") {
   TextImportOptions t;
   t.diameter = 2.0;  // the file gives radius 1
-  const Packing p = import_text(GRANPACK_SOURCE_DIR "/../shared/data/finney1970/centres.txt", t);
+  const Packing p = import_text(GRANPACK_SOURCE_DIR "/data/experiments/finney1970/centres.txt", t);
   REQUIRE(p.size() == 4021);
   const CnaResult r = common_neighbours(p, kSweep, 2.0);
   const CnaCutoff& c = r.cutoffs[4];  // 1.25, next to the paper's 1.255

@@ -157,7 +157,7 @@ TEST_CASE("test_analyze_voronoi Poisson k, Gilbert 1962", "[analyze][slow]") {
 
 TEST_CASE("test_analyze_voronoi Finney's experimental packing", "[analyze]") {
   // Finney (1970), 4021 ball bearings, coordinates in units of the radius: --bounded --diameter 2.
-  const std::string path = std::string(GRANPACK_SOURCE_DIR) + "/../shared/data/finney1970/centres.txt";
+  const std::string path = std::string(GRANPACK_SOURCE_DIR) + "/data/experiments/finney1970/centres.txt";
   TextImportOptions t;
   t.diameter = 2;
   const Packing p = import_text(path, t);

@@ -10,7 +10,7 @@ L=$("$GRANPACK" info a.h5 --json | sed 's/.*"box": \([^,]*\),.*/\1/')
 "$GRANPACK" import a.txt --periodic "$L" --out a2.h5 || fail "re-import"
 "$GRANPACK" export a2.h5 --out a2.txt || fail "re-export"
 diff <(grep -v '^#' a.txt) <(grep -v '^#' a2.txt) > /dev/null || fail "export/import round trip not exact"
-FINNEY="$SRC/../shared/data/finney1970/centres.txt"
+FINNEY="$SRC/data/experiments/finney1970/centres.txt"
 if [ -f "$FINNEY" ]; then
   out=$("$GRANPACK" import "$FINNEY" --bounded --diameter 2 --out finney.h5 --json) || fail "finney import"
   echo "$out" | grep -q '"n": 4021' || fail "finney: n != 4021: $out"

@@ -30,7 +30,7 @@ mkdir sub && cd sub && "$GRANPACK" voronoi ../a.h5 --out va3.h5 > /dev/null && c
 strings sub/va3.h5 > va3.strings
 grep -q '\.\./a\.h5' va3.strings || fail "relative input path not stored as given"
 # a bounded sample: flagged grains are NaN and do not count
-FINNEY="$SRC/../shared/data/finney1970/centres.txt"
+FINNEY="$SRC/data/experiments/finney1970/centres.txt"
 "$GRANPACK" import "$FINNEY" --bounded --diameter 2 --out finney.h5 || fail "finney import"
 "$GRANPACK" voronoi finney.h5 --out vf1.h5 --json > f.json || fail "finney voronoi"
 "$GRANPACK" voronoi finney.h5 --out vf2.h5 > /dev/null || fail "finney voronoi 2"

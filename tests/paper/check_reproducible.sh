@@ -44,10 +44,6 @@ same_timings() {  # same_timings FROM TO: TO's paper rebuilt with FROM's timing 
     || { tail -40 "$work/timings.log" >&2; return 1; }
 }
 
-if [ "$mode" = clones ] || [ "$mode" = --against-tree ]; then
-  # The workflow reads ../shared (experimental data) beside the repository, as on the project's machines.
-  if [ -d "$root/../shared" ]; then ln -s "$(cd "$root/../shared" && pwd)" "$work/shared"; fi
-fi
 if [ "$mode" = --against-tree ]; then
   a=$root
   [ -f "$a/paper/paper.pdf" ] || { echo "check_reproducible: no $a/paper/paper.pdf (run make paper PROFILE=smoke)" >&2; exit 1; }

@@ -104,7 +104,7 @@ def main():
     out = sys.argv[1]
     points = [point_row(*p) for p in local_points()]
     points.append(dict(series="experiment", point="anu_a", label="ANU sample A", replicates=0,
-                       status="missing: ../shared/data/anu/A.txt not found", se_method="-"))
+                       status="missing: data/experiments/anu/A.txt not found", se_method="-"))
     cols = ["series", "point", "label", "replicates", "status"] + [c for q in QUANTITIES for c in (q, q + "_se")]
     write(os.path.join(out, "results/tables/points.tsv"), cols + ["se_method"], points)
 

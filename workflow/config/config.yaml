@@ -42,19 +42,19 @@ lines:
 experiments:
   - name: finney1970
     label: Finney (1970)
-    path: ../shared/data/finney1970/centres.txt
+    path: data/experiments/finney1970/centres.txt
     sha256: 14f550dbc6636544ce883745aecff1ca1bfc42edbb13931c24fb0e3f84e0fe8e
-    sums: ../shared/data/finney1970/SHA256SUMS
+    sums: data/experiments/finney1970/SHA256SUMS
     boundary: bounded
     diameter: 2                   # file units: radius 1
     columns: index,x,y,z
   # The paper's six tomographic samples of acrylic beads (AAS database); not public here.
-  - {name: anu_a, label: ANU sample A, path: ../shared/data/anu/A.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
-  - {name: anu_b, label: ANU sample B, path: ../shared/data/anu/B.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
-  - {name: anu_c, label: ANU sample C, path: ../shared/data/anu/C.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
-  - {name: anu_d, label: ANU sample D, path: ../shared/data/anu/D.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
-  - {name: anu_e, label: ANU sample E, path: ../shared/data/anu/E.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
-  - {name: anu_f, label: ANU sample F, path: ../shared/data/anu/F.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_a, label: ANU sample A, path: data/experiments/anu/A.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_b, label: ANU sample B, path: data/experiments/anu/B.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_c, label: ANU sample C, path: data/experiments/anu/C.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_d, label: ANU sample D, path: data/experiments/anu/D.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_e, label: ANU sample E, path: data/experiments/anu/E.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
+  - {name: anu_f, label: ANU sample F, path: data/experiments/anu/F.txt, sha256: null, boundary: bounded, diameter: 1, columns: "x,y,z"}
 
 # Where each method fails, run as workflow jobs (the stability table and figure).
 stability:

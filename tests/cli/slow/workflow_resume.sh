@@ -8,10 +8,9 @@
 source "$(dirname "$0")/../lib.bash"
 SMK=(snakemake --profile workflow/profiles/local --cores 2)
 mkdir -p repo/build/bin
-cp -r "$SRC/workflow" "$SRC/figures" "$SRC/paper" "$SRC/CMakeLists.txt" repo/
+cp -r "$SRC/workflow" "$SRC/figures" "$SRC/paper" "$SRC/data" "$SRC/CMakeLists.txt" repo/
 mkdir -p repo/src
 cp "$GRANPACK" repo/build/bin/granpack   # after the sources: newer, so the workflow does not rebuild it
-ln -s "$SRC/../shared" shared
 cd repo
 rm -rf results .snakemake
 
