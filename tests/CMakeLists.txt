@@ -25,3 +25,10 @@ foreach(script ${GRANPACK_CLI_SLOW_TESTS})
   add_test(NAME cli-slow/${name} COMMAND bash ${script} $<TARGET_FILE:granpack> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli-slow/${name} PROPERTIES LABELS slow)
 endforeach()
+
+# The documents against the code: links, granpack options, make and workflow targets (tests/docs/).
+add_test(NAME docs/check_docs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
+         --root ${PROJECT_SOURCE_DIR} --granpack $<TARGET_FILE:granpack>)
+add_test(NAME docs/check_docs_finds COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_docs.py
+         $<TARGET_FILE:granpack>)
+set_tests_properties(docs/check_docs docs/check_docs_finds PROPERTIES LABELS fast)

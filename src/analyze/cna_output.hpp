@@ -1,6 +1,6 @@
 // The common-neighbour results as the outside world reads them: the --json object and the C.h5 file.
 //
-// C.h5 (format "granpack-cna", version 1; see README):
+// C.h5 (format "granpack-cna", version 1; see docs/formats.md):
 //   /                       attrs format, format_version, granpack_version, boundary, grains, counted_grains,
 //                           min_distance (d), units
 //   /cutoffs                float64 [m], the cutoffs in the order asked (d)

@@ -8,20 +8,9 @@
 // periodic image that is missing from it lies inside the circumsphere of any tetrahedron touching a real
 // point; missing images found inside are inserted, and w is doubled when a sphere is too large to search.
 //
-// Why this engine. Measured here (2 shared cores, load average 8-11, CPU seconds, 1e5 Poisson points):
-//   - voro++ 0.4.6 (Debian) is fast (its command line: 1.35 s including text I/O) but decides cell topology
-//     with a fixed 1e-11 tolerance: on a 4000-grain FCC crystal jittered by 1e-12..1e-10 d it gets 3-21
-//     cells wrong and drops up to 2 (test_analyze_voronoi_lattices).
-//   - CGAL's Periodic_3_Delaunay_triangulation_3 takes 3.19 s to construct alone, against 0.98 s for the
-//     non-periodic triangulation of the same points: rejected.
-//   - Non-periodic CGAL triangulation by insertion order: spatially sorted range insertion 0.96 s; input
-//     order with the last vertex as hint 4.67 s; Fast_location hierarchy 2.55 s, sorted 1.04 s. So: sorted.
-//   - A flat-array Bowyer-Watson with the same filtered predicates and perturbation (a prototype) built the
-//     triangulation in 0.645 s against CGAL's 0.747 s: 1.16x, too little to trade CGAL's tested code for.
-// The triangulation is about 60% of the engine's time and the volume sum ~10%. The first touch of the
-// triangulation's memory cost another ~15% in page faults until its containers took their memory from
-// 32 MiB huge-page chunks (util/huge_arena.hpp: 27000 faults -> 5600 at 1e5 points, 15-18% less CPU time
-// in interleaved runs). bench_voronoi.sh records the end-to-end rates next to voro++'s.
+// Why this engine: voro++'s fixed tolerance gets cells of jittered lattices wrong, CGAL's periodic
+// triangulation is three times slower to build, and a hand-written triangulation was not fast enough to
+// trade CGAL's tested code for (measurements: docs/decisions.md, "Voronoi volumes").
 #pragma once
 #include <cstdint>
 #include <vector>

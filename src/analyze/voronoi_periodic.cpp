@@ -14,10 +14,8 @@
 // of the triangulation, or a sphere reaching half the box, doubles w and starts over (tiny N only).
 //
 // Width: w = width_factor times the mean spacing (L^3/N)^(1/3). Ghosts cost a share of the triangulation
-// (~6 w / L of the points); a thin layer costs searches and fix-up insertions instead. Measured with
-// bench_analyze_voronoi (1e5 Poisson points, CPU seconds, loaded machine): factor 1.0: 1.06 s (23059 ghosts,
-// 9247 of them fix-ups), 1.25: 0.98 s, 1.5: 0.95 s (21948, 1074), 2.0: 1.17 s (28397, 45), 2.5: 1.14 s
-// (36267, 0); jittered FCC alike. Hence kGhostWidthFactor = 1.5.
+// (~6 w / L of the points); a thin layer costs searches and fix-up insertions instead: kGhostWidthFactor is
+// the fastest of the widths measured (docs/decisions.md, "Ghost-layer width").
 #include <algorithm>
 #include <cmath>
 #include <memory>

@@ -2,7 +2,7 @@
 // periodic cube of side L (centres in [0, L)) or in a bounded sample, with the provenance of how it was made
 // and the summary its maker computed.
 //
-// HDF5 schema (format "granpack-packing", version 1; see README):
+// HDF5 schema (format "granpack-packing", version 1; see docs/formats.md):
 //   /                 attrs format, format_version, granpack_version, n, boundary ("periodic"|"bounded"),
 //                     box_side (periodic only, d), diameter (=1), units
 //   /positions        float64 [n][3], attr units = "d"

@@ -1,6 +1,6 @@
 // The Voronoi result file, V.h5, written by `granpack voronoi` and read by the workflow and tests.
 //
-// HDF5 schema (format "granpack-voronoi", version 1; see README):
+// HDF5 schema (format "granpack-voronoi", version 1; see docs/formats.md):
 //   /                   attrs format, format_version, granpack_version, n, boundary ("periodic"|"bounded"), units
 //   /volumes            float64 [n], d^3: each grain's Voronoi volume, NaN for flagged grains (no cell)
 //   /interior           uint8 [n]: 1 where the grain has a cell (periodic: all; bounded: the margin rule)

@@ -1,8 +1,8 @@
 // A bump arena on transparent huge pages for containers that allocate many medium blocks and free them all
 // together, such as the cell and vertex containers of a CGAL triangulation (growing blocks of a few hundred
 // KiB, too small each for huge pages on their own). A triangulation's first touch of its memory otherwise
-// costs a page fault per 4 KiB (util/huge_pages.hpp: ~10-25 us each in these virtual machines, 15% of the
-// Voronoi engine's time). Memory comes in 32 MiB chunks advised with MADV_HUGEPAGE; a chunk is returned to
+// costs a page fault per 4 KiB (util/huge_pages.hpp), a sizeable share of the Voronoi engine's time
+// (docs/decisions.md, "Voronoi volumes"). Memory comes in 32 MiB chunks advised with MADV_HUGEPAGE; a chunk is returned to
 // the system when the last block in it is freed. Per thread; a block must be freed by the thread that
 // allocated it.
 #pragma once

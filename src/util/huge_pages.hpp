@@ -1,7 +1,6 @@
 // Large arrays on transparent huge pages. The first touch of fresh memory costs one page fault per 4 KiB
-// page, and in a virtual machine that fault is expensive (24 us per page measured on the project's build
-// machines: a 24 MB array costs 0.15 s before any work is done, more than the neighbour search that fills
-// it). Advised with MADV_HUGEPAGE, one fault maps 2 MiB. The advice is a hint: where it is not honoured,
+// page, and in a virtual machine that fault is expensive enough to cost more than the work that fills the
+// array (docs/decisions.md, "Huge pages"). Advised with MADV_HUGEPAGE, one fault maps 2 MiB. The advice is a hint: where it is not honoured,
 // nothing changes but the speed.
 #pragma once
 #include <cstddef>

@@ -2,7 +2,7 @@
 # chosen with --config profile=NAME, default "default") overrides the sizes, run counts and precision
 # targets; command-line --config values override both. Checked against workflow/schemas/config.schema.yaml.
 # Units: lengths in sphere diameters d, volumes in d^3; growth rates G in the Skoge et al. (2006) units
-# (radius growth per unit time in box sides, <v^2> = 1); JT contraction C per step (README of granpack).
+# (radius growth per unit time in box sides, <v^2> = 1); JT contraction C per step (docs/cli.md).
 
 profile: default
 
@@ -75,7 +75,7 @@ stability:
     n: 500
     contractions: [1.0e-4, 1.0e-3, 1.0e-2, 0.1, 0.5, 0.9]
 
-# The cost model (CPU seconds per grain of one job, and memory): it sizes the profiles (README, "Sizing";
+# The cost model (CPU seconds per grain of one job, and memory): it sizes the profiles (docs/workflow.md, "Profiles and sizing";
 # snakemake cost_estimate --config profile=NAME) and gives the SLURM profile each job's time and memory.
 # Between the tabulated points it interpolates log-log, and extrapolates the end segments. Measured here with
 # GNU time (user + system; Intel Xeon, 2 cores shared, load 5-9) on the LS, JT and analysis engines of the

@@ -124,7 +124,7 @@ rule precision:
 
 
 rule cost_estimate:
-    """The profile's CPU time by job kind, from the cost model (README, "Sizing"); not part of figures:
+    """The profile's CPU time by job kind, from the cost model (docs/workflow.md, "Profiles and sizing"); not part of figures:
     snakemake cost_estimate --config profile=paper."""
     output:
         table=f"results/timing/cost_{PROFILE}.tsv",

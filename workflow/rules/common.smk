@@ -293,7 +293,7 @@ def import_options(e):
     return " ".join(opts)
 
 
-# --- the cost model: CPU seconds of one job (README "Sizing"; SLURM time and memory) -------------------------
+# --- the cost model: CPU seconds of one job (docs/workflow.md; SLURM time and memory) -------------------------
 def _loglog(xs, ys, x):
     """Interpolate log y against log x through the tabulated points, extrapolating the end segments."""
     pts = sorted(zip(map(math.log, xs), map(math.log, ys)))

@@ -77,7 +77,7 @@ def packing_row(point, rep, stem, vmin, cutoff, have_cna):
 
 def within_sample_se(row):
     """Errors of a single sample from its own cells and pairs, as if independent (a lower bound): k-gamma
-    moments for the Voronoi statistics, multinomial fractions for p(q) (README, "Error bars")."""
+    moments for the Voronoi statistics, multinomial fractions for p(q) (docs/workflow.md, "Error bars")."""
     n, k, s = row["cells"] or 0, row["k_moment"], row["sigma_v"]
     pairs = row.get("pairs") or 0
     se = {}

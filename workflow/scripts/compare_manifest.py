@@ -3,7 +3,7 @@
 not change unless results change). Every path of the reference must appear with the same sha256.
 A file that cannot be bitwise identical across platforms has its reference copy committed beside the
 manifest (workflow/reference/<profile>/<path>); when its hash differs, its numbers are compared with the
-copy's within a relative tolerance instead (README, "Reference manifest"). Paths this run made that the
+copy's within a relative tolerance instead (docs/workflow.md, "Checksummed intermediates"). Paths this run made that the
 reference lacks are listed (a new output needs a new reference), as are reference paths it did not make.
 usage: compare_manifest.py REFERENCE_MANIFEST [MANIFEST] [--rtol 1e-9]   (exit 1 on any difference)"""
 import math

@@ -1,5 +1,5 @@
 """A profile's estimated CPU time, job kind by job kind (the cost model of workflow/config/config.yaml,
-fitted to the benchmarks): the arithmetic behind README's "Sizing" and the SLURM time limits. A timing
+fitted to the benchmarks): the arithmetic behind docs/workflow.md's "Profiles and sizing" and the SLURM time limits. A timing
 estimate: results/timing/, outside the manifest. Run by the cost_estimate rule."""
 import os
 import sys

@@ -3,7 +3,7 @@ profile), the standard error of its quantity at each simulated point (relative o
 the worst and the median point, and the replicates the worst point would need to meet the target
 (replicates x (achieved / target)^2: standard errors fall as 1/sqrt(replicates)). Experimental points are
 single samples whose errors no run count can reduce: they are listed apart. This table is the sizing
-arithmetic of README ("Sizing"), recomputed on every run. Run by the precision rule.
+arithmetic of docs/workflow.md ("Profiles and sizing"), recomputed on every run. Run by the precision rule.
 
 With precision_above_rcp in the profile, simulated points denser than its `from` (polycrystalline: their
 replicates differ in crystal content) are checked apart, in one more row per static figure: there the figure

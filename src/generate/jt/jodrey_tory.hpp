@@ -15,8 +15,8 @@
 // even while it rises). Until then the sweeps only relax the overlaps at PHI0. If they remove every overlap
 // first, PHI0 was below the density this contraction would have reached: the packing keeps PHI0's density
 // (phi >= PHI0, since d_out never moved), `contracted` is false, and the caller should warn. In a run
-// started above that density d_in stalls 30-70 sweeps after the random start (measured at N = 1000 and
-// 10^4), against thousands of contracting sweeps at the useful rates; the schedule is JT's from then on.
+// started above that density d_in stalls within tens of sweeps, against thousands of contracting sweeps at
+// the useful rates (docs/decisions.md, "Jodrey-Tory"); the schedule is JT's from then on.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -25,7 +25,7 @@
 
 namespace granpack {
 
-// The rate that reaches phi >= 0.646 at N = 10^4 (about 31000 sweeps, ~15 s of CPU here; see README).
+// The rate that reaches phi >= 0.646 at N = 10^4 (docs/decisions.md, "Jodrey-Tory").
 constexpr double kJtDefaultContraction = 5e-6;
 // Near the FCC density pi/sqrt(18) = 0.7405, above what any random packing reaches: by default every run
 // contracts.

@@ -8,10 +8,9 @@
 // the outer diameter; a sphere with several overlaps moves by the sum of its pushes, and overshoots: above
 // jamming the pack oscillates from sweep to sweep, a stirring that lets it settle denser. The result
 // depends on the visiting order only through the rounding of the sums, and the smallest distance the sweep
-// measures is the exact inner diameter of the configuration it started from. (Measured against pushing
-// pairs one after another from the current positions, Gauss-Seidel: slightly denser final packings at slow
-// contraction, 0.6458 vs 0.6450 at N = 2000, C = 1e-5, four seeds each, and twice as fast, because no push
-// waits for the one before it.)
+// measures is the exact inner diameter of the configuration it started from. Against pushing pairs one
+// after another (Gauss-Seidel) it gives denser packings and is faster, because no push waits for the one
+// before it (docs/decisions.md, "Jodrey-Tory").
 #pragma once
 #include <cstddef>
 #include <cstdint>

@@ -27,7 +27,7 @@ wait "$leader" 2>/dev/null
 # The worst moment: the output already renamed into place, the sidecar not yet written. Snakemake marked
 # the output incomplete when the job started, so the rerun must redo it, not trust it.
 echo "half-written" > "$big"
-# A crashed snakemake leaves its lock: a new run is refused until it is released (README, "Workflow").
+# A crashed snakemake leaves its lock: a new run is refused until it is released (docs/workflow.md).
 "${SMK[@]}" "$big" > run2.txt 2>&1 && fail "a run started while the crashed run's lock was held"
 grep -q "LockException" run2.txt || fail "the refusal is not snakemake's lock: $(tail -3 run2.txt)"
 expect_ok "unlock after the crash" "${SMK[@]}" --unlock

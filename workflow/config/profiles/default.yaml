@@ -1,6 +1,6 @@
 # default (no --config profile): every transition the paper reports visible, an error bar on every point,
 # under 60 minutes on 2 cores. Sizes follow from the precision targets below, the scatter of one packing
-# measured at N = 2000 and the cost model (config.yaml: cost); the arithmetic is in README ("Sizing"), and
+# measured at N = 2000 and the cost model (config.yaml: cost); the arithmetic is in docs/workflow.md ("Profiles and sizing"), and
 # results/tables/precision.tsv checks every target on every run.
 #
 # Scatter of one N = 2000 packing: the sample sd over the 3 replicates of each point of the 2026-12-17 run,
@@ -19,8 +19,8 @@
 # Left out: LS at G = 3e-4 (rho 0.650; 115 s a packing, ~1300 s more to meet the Delta target there) adds no
 # density that JT at C = 1e-6 (0.649) and LS at G = 1e-3 (0.647) do not cover.
 #
-# Above RCP (the RCP claims need 3 points beyond 0.655): JT from PHI0 = 0.85 (static.jt.annealed; README,
-# "granpack generate jt": slower contraction from 0.74 stays below 0.652). At N = 2000 these packings are
+# Above RCP (the RCP claims need 3 points beyond 0.655): JT from PHI0 = 0.85 (static.jt.annealed; docs/decisions.md,
+# "JT above RCP": slower contraction from 0.74 stays below 0.652). At N = 2000 these packings are
 # polycrystalline (crystalline fraction 0.2-0.7) and one nucleus can fill the box, so replicates of one setting
 # differ by more than the disordered packings across the whole jammed range (k 1.5-8.6 at C = 3e-6): the
 # disordered targets would need hundreds of replicates there. precision_above_rcp checks them apart: a point's

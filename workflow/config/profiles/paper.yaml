@@ -1,7 +1,7 @@
 # paper: the paper's scale, for a cluster (workflow/profiles/slurm). N = 10^4 static samples at 15 LS
 # growth rates from 500 to 1e-5, arrested packings 0.1..0.55 at rate 1e-3, 25 JT packings of 10^4, global
 # fluctuations at N = 200..10^4 with 200 runs per point. `snakemake -n --config profile=paper` counts the
-# jobs; README gives the CPU time estimated from the benchmarks.
+# jobs; docs/workflow.md gives the CPU time estimated from the benchmarks.
 
 precision:
   fig1_pq:      {quantity: "p(q), q=2..5", se: 0.005, relative: false}
@@ -25,7 +25,7 @@ static:
     n: 10000
     contractions: [0.01, 0.001, 0.0001, 0.00003, 0.00001]
     replicates: 5
-    # Above RCP (README, "granpack generate jt"): at N = 10^4 the pack crystallizes more slowly than at 2000
+    # Above RCP (docs/decisions.md, "JT above RCP"): at N = 10^4 the pack crystallizes more slowly than at 2000
     # (PHI0 0.85: C = 1e-5 -> 0.651, 3e-6 -> 0.657 in 219 s, one seed each); slower settings by extrapolation.
     annealed: {initial_fraction: 0.85, contractions: [3.0e-6, 2.0e-6, 1.0e-6]}
   poisson:     {n: 100000, replicates: 10}
