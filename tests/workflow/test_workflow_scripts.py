@@ -5,6 +5,7 @@ import json
 import math
 import os
 import random
+import re
 import sys
 import tempfile
 import types
@@ -13,6 +14,7 @@ import unittest
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "workflow", "scripts"))
 import aggregate_global  # noqa: E402
+import identity  # noqa: E402
 import aggregate_static  # noqa: E402
 import aggregate_volumes  # noqa: E402
 import compare_manifest  # noqa: E402
@@ -21,6 +23,8 @@ import paper_numbers  # noqa: E402
 import precision  # noqa: E402
 import split_json  # noqa: E402
 import wf  # noqa: E402
+
+ROOT = os.path.join(HERE, "..", "..")
 
 
 class Bootstrap(unittest.TestCase):
@@ -189,6 +193,7 @@ class Files(unittest.TestCase):
             output=types.SimpleNamespace(table="precision.tsv", sidecar="precision.sha256"),
             params=types.SimpleNamespace(
                 profile="test", precision={"fig4_k": {"quantity": "k_moment", "se": 0.03, "relative": True}},
+                measures={"fig4_k": {"table": "points", "measures": [["k_moment", "k_moment_se"]], "skip": []}},
                 above_rcp={"from": 0.655, "level": [0.635, 0.655], "se_of_change": 0.33}))
         precision.main(sm)
         rows = wf.read_tsv("precision.tsv")
@@ -209,6 +214,55 @@ class Files(unittest.TestCase):
         with open("s.tsv", "w") as f:
             f.write("a\tb\n1.001\tNaN\n")
         self.assertFalse(compare_manifest.numbers_close("r.tsv", "s.tsv", 1e-9)[0])
+
+
+class Identity(unittest.TestCase):
+    def test_every_kind_of_name(self):
+        self.assertEqual(identity.parse("ls/n2000/g0.05/r3"), dict(kind="ls", n="2000", rate="0.05", replicate="3"))
+        self.assertEqual(identity.parse("lsa/n2000/g0.001/phi0.6/r1"),
+                         dict(kind="lsa", n="2000", rate="0.001", fraction="0.6", replicate="1"))
+        self.assertEqual(identity.parse("jt/n2000/f0.85/c3e-06/r2"),
+                         dict(kind="jt", n="2000", initial_fraction="0.85", contraction="3e-06", replicate="2"))
+        self.assertEqual(identity.parse("ls/n200/g0.05/p1e+12")["pressure"], "1e+12")
+        self.assertEqual(identity.parse("exp/finney1970"), dict(kind="exp", name="finney1970"))
+        self.assertEqual(identity.parse("fcc/c10/eps1e-08"), dict(kind="fcc", cells="10", jitter="1e-08"))
+        self.assertEqual([identity.grains(s) for s in ("poisson/n500/r1", "fcc/c3/eps0", "exp/finney1970")],
+                         [500, 108, None])
+        with self.assertRaises(ValueError):
+            identity.parse("ls/n2000/x0.05/r1")
+
+
+class FigureRegistry(unittest.TestCase):
+    """One place per figure: workflow/config/figures.yaml. Outside it, within workflow/rules and
+    workflow/scripts, no file spells a figure's id; every entry names a script, a rule and a view that exist."""
+
+    def setUp(self):
+        import yaml  # Debian's python3-yaml (snakemake's dependency): the registry is YAML
+        with open(os.path.join(ROOT, "workflow", "config", "figures.yaml"), encoding="utf-8") as f:
+            self.figs = yaml.safe_load(f)
+
+    def test_ids_only_in_the_registry(self):
+        found = []
+        for folder in ("rules", "scripts"):
+            base = os.path.join(ROOT, "workflow", folder)
+            for name in sorted(os.listdir(base)):
+                with open(os.path.join(base, name), encoding="utf-8", errors="replace") as f:
+                    text = f.read()
+                found += [f"{folder}/{name}: {fig}" for fig in self.figs
+                          if re.search(rf"\b{re.escape(fig)}\b", text)]
+        self.assertEqual(found, [])
+
+    def test_entries_name_what_exists(self):
+        rules = set()
+        for name in os.listdir(os.path.join(ROOT, "workflow", "rules")):
+            with open(os.path.join(ROOT, "workflow", "rules", name), encoding="utf-8") as f:
+                rules |= set(re.findall(r"^rule (\w+):", f.read(), re.M))
+        for fig, e in self.figs.items():
+            self.assertTrue(os.path.isfile(os.path.join(ROOT, e["script"])), fig)
+            self.assertEqual(os.path.basename(e["script"]), f"{fig}.gp")
+            self.assertIn(e["rule"], rules, fig)
+            if "precision" in e:
+                self.assertIn(e["precision"]["table"], ("points", "global"), fig)
 
 
 if __name__ == "__main__":

@@ -1,10 +1,7 @@
 # Stage 3: tables. Small standard-library scripts (run by snakemake's own Debian python3) turn the
-# per-packing JSON into one table per figure (figures/<fig>.tsv, a header naming each column's unit) and
-# the tables behind them (results/tables/). Each checks the sidecars of what it reads and seals what it
+# per-packing JSON into one table per figure (the registry's, workflow/config/figures.yaml: each figure's
+# table, view and columns; a header naming each column's unit) and the tables behind them (results/tables/). Each checks the sidecars of what it reads and seals what it
 # writes.
-
-STATIC_FIGS = ["fig1_pq", "fig2_delta", "fig3_sigma", "fig4_k", "fig5_chi", "fig_entropy", "fig_cutoffs"]
-
 
 rule aggregate_static:
     input:
@@ -17,15 +14,8 @@ rule aggregate_static:
     output:
         packings="results/tables/packings.tsv",
         points="results/tables/points.tsv",
-        fig1="figures/fig1_pq.tsv",
-        fig2="figures/fig2_delta.tsv",
-        fig3="figures/fig3_sigma.tsv",
-        fig4="figures/fig4_k.tsv",
-        fig5="figures/fig5_chi.tsv",
-        entropy="figures/fig_entropy.tsv",
-        cutoffs="figures/fig_cutoffs.tsv",
-        sidecars=[sums("tables", "packings"), sums("tables", "points")]
-        + [sums("figures", f) for f in STATIC_FIGS],
+        **figure_outputs("aggregate_static")[0],
+        sidecars=[sums("tables", "packings"), sums("tables", "points")] + figure_outputs("aggregate_static")[1],
     log:
         "results/logs/aggregate_static.log",
     params:
@@ -35,6 +25,7 @@ rule aggregate_static:
         cutoff=config["cna"]["cutoff"],
         sweep=config["cna"]["sweep"],
         bootstrap=config["bootstrap"],
+        figures=figure_params("aggregate_static"),
         profile=PROFILE,
     script:
         "../scripts/aggregate_static.py"
@@ -43,19 +34,19 @@ rule aggregate_static:
 rule aggregate_global:
     input:
         gen=[f"results/packings/{s}.json" for s in all_global_stems()],
-        points="results/tables/points.tsv",
+        points=rules.aggregate_static.output.points,
         sums=[sums("packings", s) for s in all_global_stems()] + [sums("tables", "points")],
     output:
         table="results/tables/global.tsv",
-        fig6="figures/fig6_sigmaN.tsv",
-        fig7="figures/fig7_global.tsv",
-        sidecars=[sums("tables", "global"), sums("figures", "fig6_sigmaN"), sums("figures", "fig7_global")],
+        **figure_outputs("aggregate_global")[0],
+        sidecars=[sums("tables", "global")] + figure_outputs("aggregate_global")[1],
     log:
         "results/logs/aggregate_global.log",
     params:
         points=global_points(),
         vmin=config["vmin"],
         bootstrap=config["bootstrap"],
+        figures=figure_params("aggregate_global"),
         profile=PROFILE,
     script:
         "../scripts/aggregate_global.py"
@@ -68,14 +59,15 @@ rule aggregate_volumes:
         sums=[sums("volumes", d["stem"]) for d in distribution_stems()]
         + [sums("voronoi", d["stem"]) for d in distribution_stems()],
     output:
-        fig="figures/fig_volumes.tsv",
-        sidecar=sums("figures", "fig_volumes"),
+        **figure_outputs("aggregate_volumes")[0],
+        sidecars=figure_outputs("aggregate_volumes")[1],
     log:
         "results/logs/aggregate_volumes.log",
     params:
         selected=distribution_stems(),
         missing=[m for m in missing_points() if f"exp:{m['point']}" in S["distributions"]],
         vmin=config["vmin"],
+        figures=figure_params("aggregate_volumes"),
         profile=PROFILE,
     script:
         "../scripts/aggregate_volumes.py"
@@ -91,7 +83,7 @@ rule aggregate_speed:
         sums=sorted({sums("packings", s) for x in speed_sets() for s in x["stems"]}
         | {sums("voronoi", s) for s in speed_analysed_stems()}),
     output:
-        table="results/timing/fig_speed.tsv",
+        table=figure_of("aggregate_speed")["table"],
     log:
         "results/logs/aggregate_speed.log",
     params:
@@ -107,8 +99,8 @@ rule aggregate_speed:
 rule precision:
     """The sizing check: each figure's standard errors against its profile's target."""
     input:
-        points="results/tables/points.tsv",
-        **{"global": "results/tables/global.tsv"},
+        points=rules.aggregate_static.output.points,
+        **{"global": rules.aggregate_global.output.table},
         sums=[sums("tables", "points"), sums("tables", "global")],
     output:
         table="results/tables/precision.tsv",
@@ -117,6 +109,7 @@ rule precision:
         "results/logs/precision.log",
     params:
         precision=config["precision"],
+        measures={f: dict(FIGS[f]["precision"], skip=FIGS[f].get("skip", [])) for f in config["precision"]},
         above_rcp=config.get("precision_above_rcp"),
         profile=PROFILE,
     script:

@@ -1,6 +1,6 @@
 # Stage 1: packings. Every packing is results/packings/<kind>/<identity>.h5 with the deterministic part of
 # its maker's JSON beside it (.json) and one sidecar of both (results/sha256/packings/...); the maker's
-# timings go to results/timing/. Seeds come from the identity (common.smk: seed), so the same packing is
+# timings go to results/timing/. Seeds come from the identity (naming.smk: seed), so the same packing is
 # made once whichever figure needs it.
 
 
@@ -22,7 +22,7 @@ rule generate_ls:
         **WILDCARDS,
     params:
         job=JOB,
-        seed=lambda w: seed(f"ls/n{w.n}/g{w.g}/r{w.rep}"),
+        seed=packing_seed,
     resources:
         mem_mb=lambda w: memory_mb("ls", int(w.n)),
         runtime=lambda w: runtime_min("ls", int(w.n), float(w.g)),
@@ -51,7 +51,7 @@ rule generate_ls_arrested:
         **WILDCARDS,
     params:
         job=JOB,
-        seed=lambda w: seed(f"lsa/n{w.n}/g{w.g}/phi{w.phi}/r{w.rep}"),
+        seed=packing_seed,
     resources:
         mem_mb=lambda w: memory_mb("ls", int(w.n)),
         runtime=lambda w: runtime_min("lsa", int(w.n), float(w.g), float(w.phi)),
@@ -80,7 +80,7 @@ rule generate_jt:
         **WILDCARDS,
     params:
         job=JOB,
-        seed=lambda w: seed(f"jt/n{w.n}/c{w.c}/r{w.rep}"),
+        seed=packing_seed,
     resources:
         mem_mb=lambda w: memory_mb("jt", int(w.n)),
         runtime=lambda w: runtime_min("jt", int(w.n), float(w.c)),
@@ -110,7 +110,7 @@ rule generate_jt_annealed:
         **WILDCARDS,
     params:
         job=JOB,
-        seed=lambda w: seed(f"jt/n{w.n}/f{w.phi}/c{w.c}/r{w.rep}"),
+        seed=packing_seed,
     resources:
         mem_mb=lambda w: memory_mb("jt", int(w.n)),
         runtime=lambda w: runtime_min("jt", int(w.n), float(w.c), float(w.phi)),
@@ -139,7 +139,7 @@ rule generate_poisson:
         **WILDCARDS,
     params:
         job=JOB,
-        seed=lambda w: seed(f"poisson/n{w.n}/r{w.rep}"),
+        seed=packing_seed,
     resources:
         mem_mb=lambda w: memory_mb("poisson", int(w.n)),
         runtime=5,

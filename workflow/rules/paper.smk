@@ -20,10 +20,12 @@ rule paper:
 rule paper_claims:
     """Each claim of the original against this run, with a verdict by the rules of paper_claims.py."""
     input:
-        points="results/tables/points.tsv",
-        **{"global": "results/tables/global.tsv"},
-        cutoffs="figures/fig_cutoffs.tsv",
-        sums=[sums("tables", "points"), sums("tables", "global"), sums("figures", "fig_cutoffs")],
+        points=rules.aggregate_static.output.points,
+        **{"global": rules.aggregate_global.output.table},
+        # the figure tables the claims read, under the option the registry names (figures.yaml: claims)
+        **{FIGS[f]["claims"]: figure_table(f) for f in FIGURES if "claims" in FIGS[f]},
+        sums=[sums("tables", "points"), sums("tables", "global")]
+        + [s for f in FIGURES if "claims" in FIGS[f] for s in figure_sums(f)],
         # A shell rule: snakemake reruns it on a changed estimator or verdict rule only if the code is an input.
         code=[f"workflow/scripts/{m}.py" for m in ("paper_claims", "paper_stats", "paper_latex", "paper_tsv")],
     output:
@@ -71,7 +73,7 @@ rule paper_provenance:
     """Profile, sizes, seeds and CPU time of each figure (timings: outside the manifest, like their records)."""
     input:
         records=sorted({r for f in PAPER_PROVENANCE["figures"].values() for r in f["records"]}),
-        packings="results/tables/packings.tsv",
+        packings=rules.aggregate_static.output.packings,
         sums=sums("tables", "packings"),
     output:
         tex="results/paper/provenance.tex",

@@ -1,5 +1,5 @@
 # What the paper's rules (paper.smk) need to know: the figures the paper shows (the \gpfigure{...} of its
-# sources, which must be exactly the workflow's FIGURES), the claims and tables it prints, and, for each figure,
+# sources, which must be exactly the registry's FIGURES), the claims and tables it prints, and, for each figure,
 # the packings and timing records behind it (paper_provenance.py). Functions and constants only: the rules are
 # in paper.smk, which includes this file.
 import re as _re
@@ -36,45 +36,32 @@ def _records(stems, analyses=()):
 
 
 def _provenance_spec():
-    """What paper_provenance.py needs: per figure its packings and timing records; the run's lists."""
-    static, with_cna = all_static_stems(), cna_stems()
-    jammed = [s for p in static_points() if p["series"] == "ls_jammed" for s in p["stems"]]
-    labels = [EXPERIMENTS[n]["label"] for n in PRESENT]
-    dist = distribution_stems()
-    dist_stems = [d["stem"] for d in dist]
-    speed = sorted({s for x in speed_sets() for s in x["stems"]})
-    glob = all_global_stems()
-    stab = stability_ls_stems() + stability_jt_stems()
+    """What paper_provenance.py needs: per figure its packings and timing records (from the registry's
+    inputs: workflow/config/figures.yaml); the run's lists."""
+    labels = {"present": lambda: [EXPERIMENTS[n]["label"] for n in PRESENT],
+              "distributions": lambda: [EXPERIMENTS[d["point"]]["label"] for d in distribution_stems()
+                                        if d["series"] == "experiment"]}
+    stability_seeds = (f"LS and JT from base seed {config['seed']} and each run's name; lattice jitter"
+                       f" seed {ST['fcc']['seed']}")
 
-    def fig(stems, records, experiments=(), seeds=None):
-        f = dict(stems=sorted(set(stems)), records=sorted(set(records)), experiments=list(experiments))
-        if seeds:
-            f["seeds"] = seeds
-        return f
+    def records(group):
+        stems = packing_set(group["packings"])
+        if group["packings"] == "stability":  # the stability runs keep their records apart
+            stab = stability_ls_stems() + stability_jt_stems()
+            return ([f"results/timing/rusage/stability/{s}.tsv" for s in stab]
+                    + [f"results/timing/rusage/stability/{s}.{m}.tsv" for s in fcc_stems() for m in ("voronoi", "voropp")])
+        return _records(stems, group.get("analyses", ()))
 
-    figures = {
-        "fig1_pq": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
-        "fig2_delta": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
-        "fig3_sigma": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
-        "fig4_k": fig(static, _records(static, ("voronoi",)), labels),
-        "fig5_chi": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
-        "fig_entropy": fig(with_cna, _records(with_cna, ("voronoi",)), labels),
-        "fig_cutoffs": fig(with_cna, _records(with_cna, ("voronoi", "cna")), labels),
-        "fig6_sigmaN": fig(glob + jammed, _records(glob) + _records(jammed, ("voronoi",))),
-        "fig7_global": fig(glob + jammed, _records(glob) + _records(jammed, ("voronoi",))),
-        "fig_volumes": fig(dist_stems, _records(dist_stems, ("voronoi",)),
-                           [EXPERIMENTS[d["point"]]["label"] for d in dist if d["series"] == "experiment"]),
-        "fig_speed": fig(speed, _records(speed) + _records(speed_analysed_stems(), ("voronoi",))),
-        "fig_stability": fig(stab + fcc_stems(),
-                             [f"results/timing/rusage/stability/{s}.tsv" for s in stab]
-                             + [f"results/timing/rusage/stability/{s}.{m}.tsv" for s in fcc_stems()
-                                for m in ("voronoi", "voropp")],
-                             seeds=f"LS and JT from base seed {config['seed']} and each run's name; lattice jitter"
-                                   f" seed {ST['fcc']['seed']}"),
-    }
-    unknown = set(FIGURES) - set(figures)
-    if unknown:
-        sys.exit("granpack workflow: paper.smk does not know what makes figure(s) " + " ".join(sorted(unknown)))
+    figures = {}
+    for fig in FIGURES:
+        inputs = FIGS[fig]["inputs"]
+        groups = inputs["groups"]
+        f = dict(stems=sorted({s for g in groups for s in packing_set(g["packings"])}),
+                 records=sorted({r for g in groups for r in records(g)}),
+                 experiments=labels[inputs["experiments"]]() if "experiments" in inputs else [])
+        if any(g["packings"] == "stability" for g in groups):
+            f["seeds"] = stability_seeds
+        figures[fig] = f
     a = S["ls_arrested"]
     lists = {"static/jammed_rates": sorted(S["ls_jammed"]["rates"], reverse=True),
              "static/arrested_fractions": sorted(a["fractions"]), "static/arrested_rate": [a["rate"]],

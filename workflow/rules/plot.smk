@@ -1,10 +1,7 @@
-# Stage 4: figures. One gnuplot script per figure (figures/<fig>.gp, sharing figures/style.gp) draws
+# Stage 4: figures. One gnuplot script per figure (the registry's script, sharing figures/style.gp) draws
 # figures/<fig>.pdf and .png from its one table, after checking the table's sidecar. Then the manifest: the
 # union of every sidecar this profile made, rehashed (results/MANIFEST.sha256; make verify).
 
-FIGURES = ["fig1_pq", "fig2_delta", "fig3_sigma", "fig4_k", "fig5_chi", "fig6_sigmaN", "fig7_global",
-           "fig_entropy", "fig_cutoffs", "fig_volumes", "fig_stability", "fig_speed"]
-CHECKSUMMED_FIGURES = [f for f in FIGURES if f != "fig_speed"]  # the speed chart's table is timings
 TABLES = ["packings", "points", "global", "stability", "precision"]
 FIGURE_FILES = [f"figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
 SIDECARS = sorted(
@@ -22,17 +19,17 @@ SIDECARS = sorted(
 
 rule plot:
     input:
-        script="figures/{fig}.gp",
+        script=lambda w: FIGS[w.fig]["script"],
         style="figures/style.gp",
         table=lambda w: figure_table(w.fig),
-        sums=lambda w: [] if w.fig == "fig_speed" else [sums("figures", w.fig)],
+        sums=lambda w: figure_sums(w.fig),
     output:
         pdf="figures/{fig}.pdf",
         png="figures/{fig}.png",
     log:
         "results/logs/plot/{fig}.log",
     wildcard_constraints:
-        fig="fig[A-Za-z0-9_]+",
+        fig="|".join(FIGURES),
     params:
         job=JOB,
         check=lambda w, input: " ".join(f"--check {s}" for s in input.sums),

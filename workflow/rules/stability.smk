@@ -24,9 +24,9 @@ rule fcc_lattice:
 rule fcc_import:
     input:
         granpack=GRANPACK,
-        txt="results/stability/fcc/c{cells}/eps{eps}.txt",
-        side="results/stability/fcc/c{cells}/eps{eps}.side",
-        sums="results/sha256/stability/fcc/c{cells}/eps{eps}.sha256",
+        txt=rules.fcc_lattice.output.txt,
+        side=rules.fcc_lattice.output.side,
+        sums=rules.fcc_lattice.output.sums,
     output:
         h5="results/packings/fcc/c{cells}/eps{eps}.h5",
         json="results/packings/fcc/c{cells}/eps{eps}.json",
@@ -46,9 +46,9 @@ rule fcc_import:
 rule fcc_voropp:
     """Debian's voro++ command line on the same points: periodic, output in input order (-o)."""
     input:
-        txt="results/stability/fcc/c{cells}/eps{eps}.txt",
-        side="results/stability/fcc/c{cells}/eps{eps}.side",
-        sums="results/sha256/stability/fcc/c{cells}/eps{eps}.sha256",
+        txt=rules.fcc_lattice.output.txt,
+        side=rules.fcc_lattice.output.side,
+        sums=rules.fcc_lattice.output.sums,
     output:
         vol="results/stability/fcc/c{cells}/eps{eps}.voropp.txt",
         sums="results/sha256/stability/fcc/c{cells}/eps{eps}.voropp.sha256",
@@ -68,8 +68,8 @@ rule fcc_voropp:
 rule volumes_text:
     """Per-cell Voronoi volumes as text (h5dump), for the stability count and the distribution figure."""
     input:
-        volumes="results/analysis/{stem}.volumes.h5",
-        sums="results/sha256/voronoi/{stem}.sha256",
+        volumes=rules.voronoi.output.volumes,
+        sums=rules.voronoi.output.sums,
     output:
         txt="results/analysis/{stem}.volumes.txt",
         sums="results/sha256/volumes/{stem}.sha256",
@@ -90,8 +90,8 @@ rule fcc_voronoi:
     """granpack voronoi on the jittered lattice; a failure is a stability result (its message is kept)."""
     input:
         granpack=GRANPACK,
-        h5="results/packings/fcc/c{cells}/eps{eps}.h5",
-        sums="results/sha256/packings/fcc/c{cells}/eps{eps}.sha256",
+        h5=rules.fcc_import.output.h5,
+        sums=rules.fcc_import.output.sums,
     output:
         json="results/stability/fcc/c{cells}/eps{eps}.voronoi.json",
         status="results/stability/fcc/c{cells}/eps{eps}.voronoi_status.json",
@@ -191,13 +191,13 @@ rule aggregate_stability:
         fcc_voropp=[f"results/stability/{s}.voropp.txt" for s in fcc_stems()],
         ls=[f"results/stability/{s}.json" for s in stability_ls_stems()],
         jt=[f"results/stability/{s}.json" for s in stability_jt_stems()],
-        points="results/tables/points.tsv",
-        packings="results/tables/packings.tsv",
+        points=rules.aggregate_static.output.points,
+        packings=rules.aggregate_static.output.packings,
         sums=stability_sums(),
     output:
         table="results/tables/stability.tsv",
-        fig="figures/fig_stability.tsv",
-        sidecars=[sums("tables", "stability"), sums("figures", "fig_stability")],
+        fig=figure_of("aggregate_stability")["table"],
+        sidecars=[sums("tables", "stability")] + figure_sums(figure_of("aggregate_stability")["id"]),
     log:
         "results/logs/aggregate_stability.log",
     params:

@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   The workflow's configuration after merging workflow/config/config.yaml, the chosen profile and --config.
-  Checked by validate() in workflow/rules/common.smk before any rule is defined.
+  Checked by validate() in workflow/rules/config.smk before any rule is defined.
 type: object
 additionalProperties: false
 required: [profile, seed, granpack, vmin, bootstrap, cna, voronoi, lines, experiments, stability,
@@ -108,18 +108,12 @@ properties:
         properties:
           n: {$ref: "#/$defs/size"}
           contractions: {$ref: "#/$defs/rates"}
+  # One target per figure the registry gives a precision check (workflow/config/figures.yaml: precision);
+  # config.smk checks that the keys are exactly those figures.
   precision:
     type: object
-    additionalProperties: false
-    required: [fig1_pq, fig2_delta, fig3_sigma, fig4_k, fig5_chi, fig6_sigmaN, fig7_global]
-    properties:
-      fig1_pq: {$ref: "#/$defs/target"}
-      fig2_delta: {$ref: "#/$defs/target"}
-      fig3_sigma: {$ref: "#/$defs/target"}
-      fig4_k: {$ref: "#/$defs/target"}
-      fig5_chi: {$ref: "#/$defs/target"}
-      fig6_sigmaN: {$ref: "#/$defs/target"}
-      fig7_global: {$ref: "#/$defs/target"}
+    minProperties: 1
+    additionalProperties: {$ref: "#/$defs/target"}
   precision_above_rcp:
     type: object
     additionalProperties: false

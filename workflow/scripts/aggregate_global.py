@@ -63,29 +63,34 @@ def main(sm):
              ("label", "-", "legend text"), ("n", "1", "grains per packing"),
              ("rate", "box sides per unit time", "LS growth rate G"), ("rho", "1", "packing fraction"),
              ("rho_se", "1", "standard error of rho")]
-    fig6 = [dict(series="global", label=r["label"], n=r["n"], rate=r["rate"], rho=r["rho"], rho_se=r["rho_se"],
-                 sigma=r["sigma_over_sqrt_n"], sigma_se=r["sigma_over_sqrt_n_se"]) for r in rows]
-    fig6 += [dict(series="local", label="local sigma_v", n=int(l["n"]), rate=l["point"], rho=wf.to_float(l["rho"]),
-                  rho_se=wf.to_float(l["rho_se"]), sigma=wf.to_float(l["sigma_v"]),
-                  sigma_se=wf.to_float(l["sigma_v_se"])) for l in local]
-    c6 = fcols + [("sigma", "d^3", "global: sigma_v(N)/sqrt(N); local: sigma_v of the Voronoi cells"),
-                  ("sigma_se", "d^3", "standard error of sigma")]
-    wf.write_text(sm.output.fig6, wf.tsv(f"Fig. 6: sigma_v(N)/sqrt(N) against rho for each N, and the local sigma_v ({title})",
-                                         c6, fig6))
-    fig7 = [dict(series="global", label=r["label"], n=r["n"], rate=r["rate"], rho=r["rho"], rho_se=r["rho_se"],
-                 k=r["k_glob_per_grain"], k_se=r["k_glob_per_grain_se"], chi=r["chi_glob"], chi_se=r["chi_glob_se"])
-            for r in rows]
-    fig7 += [dict(series="local", label="local", n=int(l["n"]), rate=l["point"], rho=wf.to_float(l["rho"]),
-                  rho_se=wf.to_float(l["rho_se"]), k=wf.to_float(l["k_moment"]), k_se=wf.to_float(l["k_moment_se"]),
-                  chi=wf.to_float(l["chi_moment"]), chi_se=wf.to_float(l["chi_moment_se"])) for l in local]
-    c7 = fcols + [("k", "1", "global: k_glob/N; local: k of the Voronoi cells"), ("k_se", "1", "standard error of k"),
-                  ("chi", "d^3", "global: sigma_v(N)^2/(mean V_tot - N Vmin); local: (Vbar - Vmin)/k"),
-                  ("chi_se", "d^3", "standard error of chi")]
-    wf.write_text(sm.output.fig7, wf.tsv(f"Fig. 7: global k/N and chi against rho for each N, and the local ones ({title})",
-                                         c7, fig7))
-    for path, sidecar in zip([sm.output.table, sm.output.fig6, sm.output.fig7], sm.output.sidecars):
+    views = {}
+    views["global_sigma"] = (
+        [dict(series="global", label=r["label"], n=r["n"], rate=r["rate"], rho=r["rho"], rho_se=r["rho_se"],
+              sigma=r["sigma_over_sqrt_n"], sigma_se=r["sigma_over_sqrt_n_se"]) for r in rows]
+        + [dict(series="local", label="local sigma_v", n=int(l["n"]), rate=l["point"], rho=wf.to_float(l["rho"]),
+                rho_se=wf.to_float(l["rho_se"]), sigma=wf.to_float(l["sigma_v"]),
+                sigma_se=wf.to_float(l["sigma_v_se"])) for l in local],
+        fcols + [("sigma", "d^3", "global: sigma_v(N)/sqrt(N); local: sigma_v of the Voronoi cells"),
+                 ("sigma_se", "d^3", "standard error of sigma")])
+    views["global_k"] = (
+        [dict(series="global", label=r["label"], n=r["n"], rate=r["rate"], rho=r["rho"], rho_se=r["rho_se"],
+              k=r["k_glob_per_grain"], k_se=r["k_glob_per_grain_se"], chi=r["chi_glob"], chi_se=r["chi_glob_se"])
+         for r in rows]
+        + [dict(series="local", label="local", n=int(l["n"]), rate=l["point"], rho=wf.to_float(l["rho"]),
+                rho_se=wf.to_float(l["rho_se"]), k=wf.to_float(l["k_moment"]), k_se=wf.to_float(l["k_moment_se"]),
+                chi=wf.to_float(l["chi_moment"]), chi_se=wf.to_float(l["chi_moment_se"])) for l in local],
+        fcols + [("k", "1", "global: k_glob/N; local: k of the Voronoi cells"), ("k_se", "1", "standard error of k"),
+                 ("chi", "d^3", "global: sigma_v(N)^2/(mean V_tot - N Vmin); local: (Vbar - Vmin)/k"),
+                 ("chi_se", "d^3", "standard error of chi")])
+    sealed = [(sm.output.table, sm.output.sidecars[0])]
+    for fig in sm.params.figures:  # the registry's figures of this rule (workflow/config/figures.yaml)
+        if fig["view"] not in views:
+            wf.fail(f"figure {fig['id']}: aggregate_global makes no {fig['view']} view")
+        frows, cols = views[fig["view"]]
+        wf.write_text(sm.output[fig["id"]], wf.tsv(f"{fig['title']} ({title})", cols, frows))
+        sealed.append((sm.output[fig["id"]], fig["sidecar"]))
+    for path, sidecar in sealed:
         wf.seal(sidecar, [path])
-
 
 if __name__ == "__main__":
     main(wf.snakemake_args())

@@ -7,13 +7,14 @@ packings), and the number of independent runs M of a global-fluctuation point (s
 Error of a setting = its standard error (bootstrap over its replicates) + |its bias|, the bias being the
 difference from the reference setting (slowest rate, largest N, the moment k at the largest N, all M
 runs), both relative to the reference value. Each profile's operating point is placed at its own
-replicate count when this run measured its setting. Writes results/timing/fig_speed.tsv (timings: outside
-the manifest). Run by the aggregate_speed rule."""
+replicate count when this run measured its setting. Writes its figure's table (workflow/config/figures.yaml; timings:
+outside the manifest). Run by the aggregate_speed rule."""
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import identity  # noqa: E402
 import wf  # noqa: E402
 
 
@@ -25,9 +26,8 @@ def rusage_cpu(path):
 def bench_wall(path):
     if not os.path.isfile(path):
         return wf.NAN
-    with open(path, encoding="utf-8") as f:
-        lines = f.read().split("\n")
-    return wf.to_float(lines[1].split("\t")[0]) if len(lines) > 1 and lines[1] else wf.NAN
+    rows = wf.read_tsv(path)  # snakemake's benchmark record: its first column, s, is the wall time
+    return wf.to_float(rows[0]["s"]) if rows else wf.NAN
 
 
 def sigma_over_sqrt_n(vtots, n):
@@ -44,7 +44,7 @@ def main(sm):
             c = rusage_cpu(f"results/timing/rusage/{stem}.tsv")
             w = bench_wall(f"results/timing/benchmarks/packings/{stem}.tsv")
             if s["choice"] == "runs":
-                n = int(stem.split("/")[1][1:])
+                n = identity.grains(stem)
                 phi = float(wf.read_json(f"results/packings/{stem}.json")["packing_fraction"])
                 values.append(n * math.pi / 6 / phi)
             else:
@@ -56,7 +56,7 @@ def main(sm):
             wall.append(w)
         rng = wf.rng_for(boot["seed"], f"speed/{s['choice']}/{s['setting']}")
         if s["choice"] == "runs":
-            n = int(s["stems"][0].split("/")[1][1:])
+            n = identity.grains(s["stems"][0])
             value = sigma_over_sqrt_n(values, n)
             se = wf.bootstrap(values, lambda xs: sigma_over_sqrt_n(xs, n), boot["resamples"], rng)
             scatter = wf.NAN

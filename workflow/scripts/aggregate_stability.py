@@ -6,12 +6,13 @@
 - JT: final density and whether the nominal diameter contracted, at each contraction rate.
 - Experiments: the apparent overlap of a measured sample (reported, not fatal).
 Writes results/tables/stability.tsv (one row per case: method, condition, measured, outcome, what the
-project does) and figures/fig_stability.tsv (the numbers drawn). Run by the aggregate_stability rule."""
+project does) and its figure's table (the numbers drawn; workflow/config/figures.yaml). Run by the aggregate_stability rule."""
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import identity  # noqa: E402
 import wf  # noqa: E402
 
 FCC_CELL = 1 / math.sqrt(2)
@@ -91,7 +92,7 @@ def main(sm):
         else:
             measured = f"exit {status['exit_status']}: {status['message']}"
             outcome = "refused" if status["exit_status"] in (1, 2) else "FAILS"
-        table.append(dict(method="granpack generate ls", condition=f"N {stem.split('/')[1][1:]}, G {sm.params.ls_rate:g}, "
+        table.append(dict(method="granpack generate ls", condition=f"N {identity.parse(stem)['n']}, G {sm.params.ls_rate:g}, "
                           f"--max-pressure {case['pressure']:g} (one trajectory)", measured=measured, outcome=outcome,
                           remedy="jammed packings stop at reduced pressure 1e12 (the default)"))
     for case in sm.params.jt:
@@ -109,7 +110,7 @@ def main(sm):
         else:
             measured = f"exit {status['exit_status']}: {status['message']}"
             outcome = "FAILS"
-        table.append(dict(method="granpack generate jt", condition=f"N {stem.split('/')[1][1:]}, C {case['contraction']:g}",
+        table.append(dict(method="granpack generate jt", condition=f"N {identity.parse(stem)['n']}, C {case['contraction']:g}",
                           measured=measured, outcome=outcome,
                           remedy="figures use contraction rates from the slow end; a fast C ends loose, never loops"))
     for r in wf.read_tsv(sm.input.packings):

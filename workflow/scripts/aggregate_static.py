@@ -1,11 +1,12 @@
-"""Static statistics of every packing, per point and per figure (figs 1-5, entropy, cutoffs).
+"""Static statistics of every packing, per point and per figure (the figures of aggregate_static in the registry).
 
 One row per packing (results/tables/packings.tsv) from its maker's JSON, its Voronoi JSON and its
 common-neighbour JSON; one row per point (results/tables/points.tsv): the mean over the point's replicate
 packings and its standard error by bootstrap over those replicates. A single sample (an experiment) has no
 replicates: its errors come from within the sample, treating cells and pairs as independent (a lower bound,
 marked in se_method). Missing experiments appear as rows with status "missing", never as numbers.
-The figure tables (figures/<fig>.tsv) are views of points.tsv. Run by the aggregate_static rule."""
+The figure tables (the registry's, workflow/config/figures.yaml) are views of points.tsv. Run by the
+aggregate_static rule."""
 import math
 import os
 import sys
@@ -189,32 +190,28 @@ def main(sm):
               ("crystalline_fraction", "1", "JT: grains with 12 neighbours all at q=4"),
               ("iterations", "1", "JT: steps"), ("contracted", "1", "JT: 1 if the outer diameter contracted")]
     title = f"profile {sm.params.profile}; cutoff {cutoff} d; Vmin {vmin} d^3"
-    outputs = []
+    sealed = []
 
-    def put(path, text):
+    def put(path, text, sidecar):
         wf.write_text(path, text)
-        outputs.append(path)
+        sealed.append((path, sidecar))
 
-    put(sm.output.packings, wf.tsv(f"Every static packing ({title})", pcols, prows))
+    put(sm.output.packings, wf.tsv(f"Every static packing ({title})", pcols, prows), sm.output.sidecars[0])
     put(sm.output.points, wf.tsv(f"Every static point: mean and standard error over replicates ({title})",
-                                 columns(STATS), points))
-    figs = [(sm.output.fig1, "Fig. 1: fractions p(q) of neighbour pairs with q common neighbours against rho",
-             ["rho", "p2", "p3", "p4", "p5"], {"poisson"}),
-            (sm.output.fig2, "Fig. 2: Delta = p(3)p(5)/(p(2)p(4)) against rho", ["rho", "delta"], {"poisson"}),
-            (sm.output.fig3, "Fig. 3: standard deviation of the Voronoi volumes against rho", ["rho", "sigma_v"],
-             {"poisson"}),
-            (sm.output.fig4, "Fig. 4: k against rho (Poisson points at rho = 0)", ["rho", "k_moment", "k_mle"], set()),
-            (sm.output.fig5, "Fig. 5: compactivity chi against rho", ["rho", "chi_moment", "chi_mle"], {"poisson"}),
-            (sm.output.entropy, "Entropy per grain S = k[1 + ln((Vbar - Vmin)/(k Lambda^3))] against rho, Lambda = d"
-             " (its zero is arbitrary: S changes by -k ln(Lambda^3/d^3) with Lambda)", ["rho", "entropy", "k_moment"],
-             {"poisson"})]
-    for path, ftitle, keys, skip in figs:
-        rows = [dict(r, rho=0.0, rho_se=0.0) if r["series"] == "poisson" else r
-                for r in points if r["series"] not in skip]
-        put(path, wf.tsv(f"{ftitle} ({title})", columns(keys), rows))
-    scols = columns(["rho", "p2", "p3", "p4", "p5", "delta"], extra=[("cutoff", "d", "neighbour cutoff")])
-    put(sm.output.cutoffs, wf.tsv(f"p(q) and Delta at every cutoff of the sweep ({title})", scols, sweep_rows))
-    for path, sidecar in zip(outputs, sm.output.sidecars):
+                                 columns(STATS), points), sm.output.sidecars[1])
+    # The figure tables, as the registry describes them (workflow/config/figures.yaml): views of the points.
+    for fig in sm.params.figures:
+        if fig["view"] == "points":
+            rows = [dict(r, rho=0.0, rho_se=0.0) if r["series"] == "poisson" else r
+                    for r in points if r["series"] not in fig["skip"]]
+            text = wf.tsv(f"{fig['title']} ({title})", columns(fig["columns"]), rows)
+        elif fig["view"] == "cutoffs":
+            scols = columns(fig["columns"], extra=[("cutoff", "d", "neighbour cutoff")])
+            text = wf.tsv(f"{fig['title']} ({title})", scols, sweep_rows)
+        else:
+            wf.fail(f"figure {fig['id']}: aggregate_static makes no {fig['view']} view")
+        put(sm.output[fig["id"]], text, fig["sidecar"])
+    for path, sidecar in sealed:
         wf.seal(sidecar, [path])
     for m in pts["missing"]:
         print(f"aggregate_static: experimental sample {m['point']} missing ({m['path']}): reported, not replaced",

@@ -1,4 +1,4 @@
-"""Voronoi-volume distributions with their k-gamma fits (the distribution figure). For each selected
+"""Voronoi-volume distributions with their k-gamma fits (the registry's volumes view). For each selected
 packing: the histogram of x = (V - Vmin)/(Vbar - Vmin) as a probability density, with its counting error
 (sqrt of the count), and the k-gamma density f(x) = k^k x^(k-1) exp(-k x) / Gamma(k) at the moment k and at
 the maximum-likelihood k (from granpack voronoi's JSON). Cells granpack flags as not counted (non-finite
@@ -9,9 +9,6 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import wf  # noqa: E402
-
-BINS, XMAX = 48, 4.0
-
 
 def kgamma(x, k):
     if not (k > 0) or x <= 0:
@@ -31,6 +28,8 @@ def values(path):
 
 def main(sm):
     wf.check(sm.input.sums)
+    fig, = sm.params.figures  # this rule's one figure in the registry: its histogram's bins on [0, xmax)
+    bins, xmax = fig["bins"], fig["xmax"]
     vmin = sm.params.vmin
     rows = []
     for sel, vol_path, vor_path in zip(sm.params.selected, sm.input.volumes, sm.input.voronoi):
@@ -39,11 +38,11 @@ def main(sm):
         vbar = sum(vs) / len(vs)
         km = float(vor["k_moment"]) if vor.get("k_moment") is not None else wf.NAN
         kl = float(vor["k_mle"]) if vor.get("k_mle") is not None else wf.NAN
-        width = XMAX / BINS
-        counts = [0] * BINS
+        width = xmax / bins
+        counts = [0] * bins
         for v in vs:
             x = (v - vmin) / (vbar - vmin)
-            if 0 <= x < XMAX:
+            if 0 <= x < xmax:
                 counts[int(x / width)] += 1
         for i, c in enumerate(counts):
             x = (i + 0.5) * width
@@ -63,9 +62,10 @@ def main(sm):
             ("fit_moment", "1", "k-gamma density at the moment k"), ("fit_mle", "1", "k-gamma density at the ML k"),
             ("k_moment", "1", "(Vbar - Vmin)^2 / sigma_v^2"), ("k_mle", "1", "maximum-likelihood k (Vmin fixed)"),
             ("ks_distance", "1", "Kolmogorov-Smirnov distance to the fitted k-gamma (granpack)")]
-    wf.write_text(sm.output.fig, wf.tsv(f"Voronoi-volume distributions and k-gamma fits (profile {sm.params.profile}; "
-                                        f"Vmin {vmin} d^3; {BINS} bins on [0, {XMAX}))", cols, rows))
-    wf.seal(sm.output.sidecar, [sm.output.fig])
+    wf.write_text(sm.output[fig["id"]], wf.tsv(f"Voronoi-volume distributions and k-gamma fits (profile "
+                                               f"{sm.params.profile}; Vmin {vmin} d^3; {bins} bins on [0, {xmax}))",
+                                               cols, rows))
+    wf.seal(fig["sidecar"], [sm.output[fig["id"]]])
 
 
 if __name__ == "__main__":

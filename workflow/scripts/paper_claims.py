@@ -2,7 +2,7 @@
 """The claims table: each claim of Aste & Di Matteo against what this run's tables show, with a verdict by rule.
 
     paper_claims.py --points results/tables/points.tsv --global results/tables/global.tsv
-                    --cutoffs figures/fig_cutoffs.tsv --out-dir results/paper/claims
+                    --cutoffs CUTOFFS.tsv --out-dir results/paper/claims
 
 reads the workflow's tables (the columns named in TABLES) and writes, into the output directory, `claims.tsv`
 (every claim with its estimate, interval, method, verdict and reason), `table.tex` (the rows of the table the
@@ -695,7 +695,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--points", required=True, help="results/tables/points.tsv (every static point)")
     ap.add_argument("--global", dest="global_", required=True, help="results/tables/global.tsv")
-    ap.add_argument("--cutoffs", required=True, help="figures/fig_cutoffs.tsv (p(q) and Delta at every cutoff)")
+    ap.add_argument("--cutoffs", required=True, help="p(q) and Delta at every cutoff (figures.yaml: claims)")
     ap.add_argument("--out-dir", required=True, help="where claims.tsv, table.tex and macros.tex go")
     a = ap.parse_args()
     try:

@@ -20,6 +20,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import identity  # noqa: E402
 import paper_latex as tex  # noqa: E402
 from paper_tsv import TableError, die, read_table  # noqa: E402
 
@@ -42,11 +43,9 @@ def duration(seconds):
 
 
 def grains(stem):
-    """N from a packing's name (results/packings/<kind>/n<N>/...), None for experiments and lattices."""
-    parts = stem.split("/")
-    if len(parts) > 1 and parts[1].startswith("n") and parts[1][1:].isdigit():
-        return int(parts[1][1:])
-    return None
+    """N of a generated packing from its name, None for experiments and lattices (described apart)."""
+    n = identity.parse(stem).get("n")
+    return None if n is None else int(n)
 
 
 def number_list(values, show=lambda v: tex.scientific(v, significant=3)):

@@ -20,18 +20,6 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import wf  # noqa: E402
 
-# figure -> (table, series kept, [(value column, se column)])
-QUANTITIES = {
-    "fig1_pq": ("points", None, [("p2", "p2_se"), ("p3", "p3_se"), ("p4", "p4_se"), ("p5", "p5_se")]),
-    "fig2_delta": ("points", None, [("delta", "delta_se")]),
-    "fig3_sigma": ("points", None, [("sigma_v", "sigma_v_se")]),
-    "fig4_k": ("points", None, [("k_moment", "k_moment_se")]),
-    "fig5_chi": ("points", None, [("chi_moment", "chi_moment_se")]),
-    "fig6_sigmaN": ("global", None, [("sigma_over_sqrt_n", "sigma_over_sqrt_n_se")]),
-    "fig7_global": ("global", None, [("k_glob_per_grain", "k_glob_per_grain_se")]),
-}
-SKIP = {"fig1_pq": {"poisson"}, "fig2_delta": {"poisson"}, "fig3_sigma": {"poisson"}, "fig5_chi": {"poisson"}}
-
 
 def row(fig, quantity, relative, target, simulated, experimental, missing_se):
     worst = max(simulated) if simulated else (wf.NAN, "-", 0)
@@ -61,10 +49,11 @@ def main(sm):
     above = sm.params.above_rcp
     rows = []
     for fig, target in sm.params.precision.items():
-        table, _, pairs = QUANTITIES[fig]
+        measure = sm.params.measures[fig]  # the figure's precision check in the registry
+        table, pairs = measure["table"], [tuple(p) for p in measure["measures"]]
         split = above is not None and table == "points"
         kept = [r for r in tables[table]
-                if r.get("status", "ok") == "ok" and r.get("series") not in SKIP.get(fig, set())]
+                if r.get("status", "ok") == "ok" and r.get("series") not in measure["skip"]]
         levels = {vcol: rcp_level(kept, vcol, scol, above["level"]) for vcol, scol in pairs} if split else {}
         simulated, experimental, missing_se, dense, dense_missing = [], [], [], [], []
         scale = {}
