@@ -22,6 +22,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paper_latex as tex  # noqa: E402
 import paper_stats as st  # noqa: E402
+import wf  # noqa: E402
 from paper_tsv import TableError, die, read_table  # noqa: E402
 
 # The workflow's tables this script reads, and the columns it needs from each.
@@ -86,14 +87,7 @@ class Data:
 
 
 def _header(path):
-    try:
-        with open(path, encoding="utf-8") as f:
-            for line in f:
-                if line.strip() and not line.startswith("#"):
-                    return line.rstrip("\n").split("\t")
-    except OSError as e:
-        raise TableError(f"{path}: cannot read ({e.strerror})") from None
-    raise TableError(f"{path}: no header line")
+    return wf.parse_tsv(path)[0]
 
 
 class Result:

@@ -93,12 +93,39 @@ def tsv(title, columns, rows, notes=()):
     return "\n".join(out) + "\n"
 
 
+class TableError(ValueError):
+    """A table is absent or malformed; the message names the file (and the line)."""
+
+
+def parse_tsv(path):
+    """The one TSV reader of the scripts: (header, rows as dicts of strings, each row's line number) of a table
+    with one header line ('#' lines and empty lines skipped; NaN kept as 'NaN'). A row whose cell count is not
+    the header's, or a repeated column name, is an error: a silently shifted cell would be a wrong number."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            lines = [line.rstrip("\n") for line in f]
+    except OSError as e:
+        raise TableError(f"{path}: cannot read ({e.strerror})") from None
+    body = [(i + 1, line) for i, line in enumerate(lines) if line and not line.startswith("#")]
+    if not body:
+        raise TableError(f"{path}: no header line")
+    header_no, header_line = body[0]
+    header = header_line.split("\t")
+    if len(set(header)) != len(header):
+        raise TableError(f"{path}:{header_no}: duplicate column names")
+    rows, numbers = [], []
+    for no, line in body[1:]:
+        cells = line.split("\t")
+        if len(cells) != len(header):
+            raise TableError(f"{path}:{no}: {len(cells)} cells, header has {len(header)}")
+        rows.append(dict(zip(header, cells)))
+        numbers.append(no)
+    return header, rows, numbers
+
+
 def read_tsv(path):
     """Rows of a table written by tsv() as dicts of strings (NaN kept as 'NaN')."""
-    with open(path, encoding="utf-8") as f:
-        lines = [line.rstrip("\n") for line in f if not line.startswith("#")]
-    header = lines[0].split("\t")
-    return [dict(zip(header, line.split("\t"))) for line in lines[1:] if line]
+    return parse_tsv(path)[1]
 
 
 def to_float(s):
