@@ -1,7 +1,8 @@
 # Stage 3: tables. Small standard-library scripts (run by snakemake's own Debian python3) turn the
 # per-packing JSON into one table per figure (the registry's, workflow/config/figures.yaml: each figure's
-# table, view and columns; a header naming each column's unit) and the tables behind them (results/tables/). Each checks the sidecars of what it reads and seals what it
-# writes.
+# table, view and columns; a header naming each column's unit) and the tables behind them (results/tables/).
+# Each checks the sidecars of what it reads and seals what it writes.
+
 
 rule aggregate_static:
     input:
