@@ -74,6 +74,10 @@ int cmd_cna(int argc, char** argv) {
     if (packing.provenance.has("generator")) prov.set("input_generator", packing.provenance.get_string("generator"));
     write_cna(o.get_string("--out"), r, prov);
   }
+  // Every packing's crystalline fraction at the paper's cutoff, whatever cutoffs were asked for: the claims
+  // tell crystallised packings from disordered ones by it. Null where the box is too small for that cutoff.
+  const bool fits = !packing.periodic() || *packing.box > 2 * kCnaDefaultCutoff;
+  const double crystalline = fits && o.has("--json") ? crystalline_fraction(packing, kCnaDefaultCutoff) : 0.0;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.has("--json")) {
     Json j;
@@ -85,6 +89,7 @@ int cmd_cna(int argc, char** argv) {
       j = Json::object();
       j.set("cutoffs", list);
     }
+    j.set("crystalline_fraction", fits ? Json(crystalline) : Json());
     j.set("wall_seconds", seconds);
     print_json(j);
   } else if (!o.has("--out")) {

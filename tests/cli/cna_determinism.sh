@@ -11,7 +11,8 @@ source "$(dirname "$0")/lib.bash"
 
 # JSON: one cutoff is one object; several are {"cutoffs": [...]}, each equal to its single run.
 one=$("$GRANPACK" cna p.h5 --cutoff 1.255 --json) || fail "json one"
-for key in cutoff pairs p delta mean_neighbours min_distance grains counted_grains margin wall_seconds; do
+for key in cutoff pairs p delta mean_neighbours min_distance grains counted_grains margin crystalline_fraction \
+    wall_seconds; do
   echo "$one" | grep -q "\"$key\": " || fail "single-cutoff JSON lacks \"$key\": $one"
 done
 echo "$one" | grep -q '^{"cutoff": 1.25' || fail "single-cutoff JSON does not start with the cutoff: $one"
@@ -19,9 +20,13 @@ echo "$one" | grep -q '"margin": null' || fail "periodic margin is not null: $on
 many=$("$GRANPACK" cna p.h5 --cutoff 1.05,1.255,1.4 --json) || fail "json many"
 echo "$many" | grep -q '^{"cutoffs": \[{"cutoff": 1.05' || fail "multi-cutoff JSON shape: $many"
 echo "$many" | grep -q '{"cutoff": 1.05[0-9]*, "pairs": [0-9]*, "p": {"0": ' || fail "q = 0 missing from p at 1.05: $many"
-strip() { sed 's/, "wall_seconds": [^,}]*//'; }
-middle=$(echo "$many" | sed 's/^{"cutoffs": \[//; s/\], "wall_seconds".*//' | sed 's/}, {/}\n{/g' | sed -n 2p)
+strip() { sed 's/, "crystalline_fraction": [^,}]*//; s/, "wall_seconds": [^,}]*//'; }
+middle=$(echo "$many" | sed 's/^{"cutoffs": \[//; s/\], "crystalline_fraction".*//' | sed 's/}, {/}\n{/g' | sed -n 2p)
 [ "$middle" = "$(echo "$one" | strip)" ] || fail "cutoff 1.255 in a list differs from its single run: $middle vs $one"
+# The crystalline fraction at 1.255 d, whatever the cutoffs: Poisson points overlap, so no grain has the 12
+# neighbours sharing 4 each of a close-packed crystal (exactly 0); the same value in both shapes.
+echo "$one" | grep -q '"crystalline_fraction": 0,' || fail "Poisson crystalline fraction is not 0: $one"
+echo "$many" | grep -q '\], "crystalline_fraction": 0, "wall_seconds"' || fail "multi-cutoff crystalline fraction: $many"
 
 # C.h5: groups per cutoff with q_counts, provenance with a relative input path and its sha256.
 if command -v h5dump > /dev/null; then

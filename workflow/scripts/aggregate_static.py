@@ -15,10 +15,10 @@ import wf  # noqa: E402
 
 QS = (2, 3, 4, 5)
 STATS = ["rho", "p2", "p3", "p4", "p5", "delta", "mean_neighbours", "sigma_v", "k_moment", "k_mle",
-         "chi_moment", "chi_mle", "entropy", "ks_distance", "mean_volume"]
+         "chi_moment", "chi_mle", "entropy", "ks_distance", "mean_volume", "crystalline_fraction"]
 UNITS = dict(rho="1", p2="1", p3="1", p4="1", p5="1", delta="1", mean_neighbours="1", sigma_v="d^3",
              k_moment="1", k_mle="1", chi_moment="d^3", chi_mle="d^3", entropy="1 (Lambda = d)",
-             ks_distance="1", mean_volume="d^3")
+             ks_distance="1", mean_volume="d^3", crystalline_fraction="1")
 MEANING = dict(
     rho="packing fraction (periodic: N pi/6 / L^3; bounded: interior cells pi/6 / sum of their volumes)",
     p2="fraction of neighbour pairs with 2 common neighbours", p3="... with 3", p4="... with 4",
@@ -26,7 +26,8 @@ MEANING = dict(
     sigma_v="standard deviation of the Voronoi volumes", k_moment="(Vbar - Vmin)^2 / sigma_v^2",
     k_mle="maximum-likelihood k of the k-gamma fit (Vmin fixed)", chi_moment="(Vbar - Vmin) / k_moment",
     chi_mle="(Vbar - Vmin) / k_mle", entropy="k [1 + ln((Vbar - Vmin) / (k Lambda^3))] per grain, Lambda = d",
-    ks_distance="Kolmogorov-Smirnov distance to the fitted k-gamma", mean_volume="mean Voronoi volume Vbar")
+    ks_distance="Kolmogorov-Smirnov distance to the fitted k-gamma", mean_volume="mean Voronoi volume Vbar",
+    crystalline_fraction="grains with 12 neighbours within 1.255 d, each pair sharing 4 (FCC/HCP-like; granpack cna)")
 LABEL = dict(ls_jammed="G={}", ls_arrested="phi={}", jt="C={}", poisson="Poisson", experiment="{}")
 
 
@@ -59,10 +60,13 @@ def packing_row(point, rep, stem, vmin, cutoff, have_cna):
     k, vbar = row["k_moment"], row["mean_volume"]
     free = vbar - vmin
     row["entropy"] = k * (1 + math.log(free / k)) if k > 0 and free > 0 and point["series"] != "poisson" else wf.NAN
-    for key in ("reduced_pressure", "collisions", "crystalline_fraction", "iterations", "contracted"):
+    for key in ("reduced_pressure", "collisions", "iterations", "contracted"):
         row[key] = gen.get(key)
+    row["crystalline_fraction"] = wf.NAN
     if have_cna:
-        c = cna_at(wf.read_json(f"results/analysis/{stem}.cna.json"), cutoff)
+        whole = wf.read_json(f"results/analysis/{stem}.cna.json")
+        row["crystalline_fraction"] = num(whole.get("crystalline_fraction"))
+        c = cna_at(whole, cutoff)
         for q in QS:
             row[f"p{q}"] = pq(c, q)
         row["delta"] = num(c.get("delta"))
@@ -186,7 +190,6 @@ def main(sm):
     pcols += [("pairs", "1", f"neighbour pairs at cutoff {cutoff} d"),
               ("min_distance", "d", "closest pair of centres"),
               ("reduced_pressure", "1", "LS: PV/(NkT) at the end"), ("collisions", "1", "LS: collisions"),
-              ("crystalline_fraction", "1", "JT: grains with 12 neighbours all at q=4"),
               ("iterations", "1", "JT: steps"), ("contracted", "1", "JT: 1 if the outer diameter contracted")]
     title = f"profile {sm.params.profile}; cutoff {cutoff} d; Vmin {vmin} d^3"
     outputs = []
