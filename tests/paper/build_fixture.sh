@@ -11,9 +11,12 @@ mkdir -p "$tree/paper"
 # The paper's sources only (no build products of an earlier run in the working tree).
 (cd "$root/paper" && cp -r --parents Makefile latexmkrc check-inputs.sh ./*.tex ./*.bib sections "$tree/paper/")
 cp -r "$root/tests/paper/fixtures/results" "$root/tests/paper/fixtures/figures" "$tree/"
+# The calibration with few draws (the machinery, not its rates: tests/paper/test_paper_claims.py checks those).
+/usr/bin/python3 "$root/workflow/scripts/paper_calibration.py" --points "$tree/results/tables/points.tsv" \
+  --out "$tree/results/tables/claims_calibration.tsv" --simulations 20 --scan-simulations 10
 /usr/bin/python3 "$root/workflow/scripts/paper_claims.py" --points "$tree/results/tables/points.tsv" \
   --global "$tree/results/tables/global.tsv" --cutoffs "$tree/figures/fig_cutoffs.tsv" \
-  --out-dir "$tree/results/paper/claims"
+  --calibration "$tree/results/tables/claims_calibration.tsv" --out-dir "$tree/results/paper/claims"
 # The tables as workflow/rules/paper_common.smk (PAPER_TABLES) prints them: keep the options the same.
 /usr/bin/python3 "$root/workflow/scripts/paper_table.py" "$tree/results/tables/stability.tsv" \
   "$tree/results/paper/stability-table.tex" --label tab:stability --caption-macro stabilitycaption \

@@ -31,6 +31,7 @@ def local_points():
     """(series, point, rho) of the synthetic static points."""
     out = [("poisson", "0", 0.0)]
     out += [("ls_arrested", f"{0.10 + 0.05 * i:.2f}", round(0.10 + 0.05 * i, 3)) for i in range(10)]  # .10-.55
+    out += [("ls_arrested", f"{x:.2f}", x) for x in (0.57, 0.59, 0.61)]  # arrested past RLP: a change within it
     out += [("ls_jammed", f"G{i}", round(0.560 + 0.0064 * i, 4)) for i in range(15)]                  # .560-.650
     out += [("jt", f"C{i}", round(0.600 + 0.010 * i, 3)) for i in range(10)]                         # .600-.690
     out += [("experiment", "finney1970", 0.637)]
@@ -97,6 +98,9 @@ def point_row(series, point, rho):
     k_se = 0.03 if series == "poisson" else SE["k_moment"]
     r["k_moment"], r["k_moment_se"] = noisy(model("k_moment", rho), k_se), k_se
     r["k_mle"], r["k_mle_se"] = r["k_moment"] * 1.03, k_se
+    # JT above 0.685 crystallised (its own branch); the rest disordered, so the RCP change lies within JT.
+    r["crystalline_fraction"] = 0.4 if series == "jt" and rho > 0.685 else 0.02 if series != "poisson" else 0.0
+    r["crystalline_fraction_se"] = 0.01
     return r
 
 
@@ -105,7 +109,8 @@ def main():
     points = [point_row(*p) for p in local_points()]
     points.append(dict(series="experiment", point="anu_a", label="ANU sample A", replicates=0,
                        status="missing: data/experiments/anu/A.txt not found", se_method="-"))
-    cols = ["series", "point", "label", "replicates", "status"] + [c for q in QUANTITIES for c in (q, q + "_se")]
+    cols = ["series", "point", "label", "replicates", "status"] + [c for q in QUANTITIES + ("crystalline_fraction",)
+                                                                   for c in (q, q + "_se")]
     write(os.path.join(out, "results/tables/points.tsv"), cols + ["se_method"], points)
 
     # Global fluctuations: sigma_1 independent of N; chi_global = chi_local * exp(60 (rho - RCP)) crosses at RCP.

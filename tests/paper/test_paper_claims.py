@@ -18,7 +18,10 @@ import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
+import paper_branches as br  # noqa: E402
+import paper_calibration as pcal  # noqa: E402
 import paper_claims as pc  # noqa: E402
+import paper_rules  # noqa: E402
 import paper_latex as tex  # noqa: E402
 import paper_stats as st  # noqa: E402
 from paper_tsv import TableError, read_table  # noqa: E402
@@ -177,11 +180,13 @@ class Verdicts(unittest.TestCase):
     def test_location_rules(self):
         rlp = pc.RLP
         self.assertEqual(pc.verdict_location(self.fit(0.556, 1.0, 0.1), rlp), pc.REPRODUCED)
-        self.assertEqual(pc.verdict_location(self.fit(0.556, 0.1, 0.1), rlp), pc.PARTLY)     # inside, not sharp
+        self.assertEqual(pc.verdict_location(self.fit(0.556, 0.25, 0.1), rlp), pc.PARTLY)    # inside, z = 2.5
+        self.assertEqual(pc.verdict_location(self.fit(0.556, 0.1, 0.1), rlp), pc.NOT)        # inside, z = 1: a
+        # break that only lands in the interval is what any layout's widest gap can make a null do
         self.assertEqual(pc.verdict_location(self.fit(0.575, 1.0, 0.1), rlp), pc.PARTLY)     # sharp, one width out
         self.assertEqual(pc.verdict_location(self.fit(0.60, 1.0, 0.1), rlp), pc.NOT)
         self.assertEqual(pc.verdict_location(self.fit(0.60, 1.0, 0.1, (0.55, 0.61)), rlp), pc.PARTLY)
-        self.assertEqual(pc.verdict_location(self.fit(0.556, 1.0, 0.1), rlp, sign=-1), pc.PARTLY)  # wrong sign
+        self.assertEqual(pc.verdict_location(self.fit(0.556, 1.0, 0.1), rlp, sign=-1), pc.NOT)  # wrong sign
         self.assertEqual(pc.verdict_location(None, rlp), pc.NOT)
 
     def test_value_and_share_rules(self):
@@ -203,17 +208,19 @@ class Fixtures(unittest.TestCase):
         cls.results = {r.id: r for r in pc.evaluate(pc.Data(FIXTURES))}
 
     def test_every_planted_claim_is_found(self):
-        wrong = {cid: (r.verdict, r.reason) for cid, r in self.results.items() if r.verdict != pc.REPRODUCED}
+        wrong = {cid: (r.verdict, r.reason) for cid, r in self.results.items()
+                 if r.verdict != pc.REPRODUCED and cid != "kauzmann"}  # declared not testable
         self.assertEqual(wrong, {})
 
     def test_planted_locations(self):
-        # The fixture's changes sit in the gap between the points at 0.55 and 0.56 (RLP), and at 0.645 among
-        # points 0.003 to 0.006 apart (0.640, 0.6432, 0.6496, 0.650): noise may pick a neighbouring gap, one
-        # spacing of the jammed series (0.0064) away.
+        # The fixture's RLP change lies within the arrested branch, in its gap between 0.55 and 0.57 (location
+        # 0.560), and at 0.645 within the disordered JT branch (points 0.01 apart): noise may pick a neighbouring
+        # gap, one spacing of that series (0.01) away.
         for cid in ("p2_rlp", "p4_rlp", "delta_rlp", "sigma_rlp", "k_rlp", "chi_rlp"):
-            self.assertEqual(self.results[cid].numbers["location"], "0.555", cid)
+            self.assertEqual(self.results[cid].numbers["location"], "0.560", cid)
+            self.assertEqual(self.results[cid].numbers["branch"], "LS arrested", cid)
         for cid in ("p3_rcp", "p5_rcp", "delta_rcp", "sigma_rcp", "k_rcp", "chi_rcp"):
-            self.assertLessEqual(abs(float(self.results[cid].numbers["location"]) - 0.645), 0.0064, cid)
+            self.assertLessEqual(abs(float(self.results[cid].numbers["location"]) - 0.645), 0.0101, cid)
 
     def test_no_change_is_never_reproduced(self):
         with tempfile.TemporaryDirectory() as d:
@@ -282,19 +289,13 @@ class Fixtures(unittest.TestCase):
         self.assertTrue(res["delta_rcp"].testable)
         self.assertTrue(self.results["cutoffs"].testable)
 
-    def test_kauzmann_bound_above_the_crystal_says_nothing(self):
-        # chi of the dense branch falling so slowly that its zero lies beyond 0.7405: the verdict is "not".
-        def shallow(r):
-            if r["status"] == "ok" and r["series"] in ("ls_jammed", "jt") and float(r["rho"]) >= pc.DENSE_FROM:
-                r["chi_moment"] = f"{0.05 * (0.9 - float(r['rho'])):.8f}"
-            return r
-        with tempfile.TemporaryDirectory() as d:
-            res = {r.id: r for r in pc.evaluate(pc.Data(self.rewrite(d, "points", shallow)))}
-        k = res["kauzmann"]
-        self.assertAlmostEqual(float(k.numbers["estimate"]), 0.9, delta=0.01)
+    def test_kauzmann_is_declared_not_testable(self):
+        # The entropy's zero moves with the undetermined Lambda: declared not testable before any run, whatever
+        # the tables hold (the fixture plants a compactivity that would have passed the old Lambda-free bound).
+        k = self.results["kauzmann"]
         self.assertEqual(k.verdict, pc.NOT)
-        self.assertIn("crystal", k.reason)
-        self.assertFalse(k.testable)  # uninformative, not a contradiction
+        self.assertFalse(k.testable)
+        self.assertIn("Lambda", k.reason)
 
     def test_poisson_with_two_replicates_uses_student_t(self):
         # k = 5.753 from two replicates whose bootstrap se is 0.038 (this project's smoke run): t = 3.1 with one
@@ -345,6 +346,130 @@ class Fixtures(unittest.TestCase):
             with self.assertRaises(TableError) as e:
                 read_table(path, ("rho", "k"), ("rho", "k"))
         self.assertIn("t.tsv:2", str(e.exception))
+
+
+class StudentTErrors(unittest.TestCase):
+    def test_t_quantiles_and_factor(self):
+        # Tabulated t(0.975, dof) to the 6 digits given: 12.7062 (1), 4.30265 (2), 2.26216 (9).
+        for dof, t in ((1, 12.7062047), (2, 4.30265273), (9, 2.26215716)):
+            self.assertAlmostEqual(br.t_quantile(dof), t, delta=1e-6, msg=dof)
+        self.assertAlmostEqual(br.t_factor(3), 4.30265273 / 1.959963985, delta=1e-6)
+
+    def test_point_error_of_a_bootstrap_mean(self):
+        # 3 replicates: the bootstrap se times sqrt(3/2) (the usual s/sqrt(n)) times t(0.975, 2)/1.96.
+        se = br.point_error(0.01, 3, "bootstrap over 3 replicate packings")
+        self.assertAlmostEqual(se, 0.01 * math.sqrt(1.5) * 4.30265273 / 1.959963985, delta=1e-9)
+        self.assertEqual(br.point_error(0.01, 3, "SYNTHETIC"), 0.01)          # stated errors stay
+        self.assertEqual(br.point_error(0.01, 1, "bootstrap over 1"), 0.01)   # no replicates, no t
+        self.assertAlmostEqual(br.point_error(0.01, 3, "bootstrap over 3", student_t=False),
+                               0.01 * math.sqrt(1.5), delta=1e-12)
+
+
+class Branches(unittest.TestCase):
+    """The verdict of a transition needs a change within one branch; a seam between protocols is 'partly'."""
+
+    def rule(self):
+        return br.Rule(pc.RLP, 0, pc.MIN_SIDE, pc.REACH, pc.SHARP_Z, 2, 50, pc.PARTLY_Z)
+
+    def test_seam_between_protocols_is_partly(self):
+        # Arrested points flat up to 0.55, jammed ones flat from 0.562 at another level: pooled, a sharp jump
+        # at 0.556 (the old rule's "reproduced"); apart, neither branch changes.
+        arrested = st.Curve([(x, 1.0, 0.01) for x in (0.40, 0.45, 0.50, 0.53, 0.55)])
+        jammed = st.Curve([(x, 1.5, 0.01) for x in (0.562, 0.58, 0.60, 0.62)])
+        j = self.rule().judge({"ls_arrested": arrested, "ls_jammed": jammed}, 200, 1)
+        self.assertEqual(j["pooled_verdict"], pc.REPRODUCED)
+        self.assertEqual(j["fits"], {})
+        self.assertEqual((j["verdict"], j["between"]), (pc.PARTLY, True))
+
+    def test_change_within_one_branch_is_reproduced(self):
+        xs = (0.40, 0.45, 0.50, 0.53, 0.55, 0.57, 0.59, 0.61)
+        arrested = st.Curve([(x, 1.0 if x < 0.555 else 1.5, 0.01) for x in xs])
+        j = self.rule().judge({"ls_arrested": arrested}, 200, 1)
+        self.assertEqual(j["verdict"], pc.REPRODUCED)
+        self.assertFalse(j["between"])
+
+    def test_curvature_is_not_a_change(self):
+        # A smooth parabola with tiny errors: its best two lines differ in slope by many errors, but one
+        # quadratic fits it exactly, so the change is not sharper than a bend.
+        xs = (0.40, 0.45, 0.50, 0.53, 0.55, 0.57, 0.59, 0.61)
+        c = st.Curve([(x, 40 * (x - 0.4) ** 2, 1e-4) for x in xs])
+        fit, verdict = self.rule().fit(c, 200, 1)
+        self.assertGreater(pc.change_z(fit)[0], pc.SHARP_Z)
+        self.assertLess(fit["beyond_quadratic_z"], 1e-3)
+        self.assertEqual(verdict, pc.NOT)
+
+    def test_crystallised_jt_is_its_own_branch(self):
+        self.assertEqual(br.branch_of("jt", 0.4, 0.1), "jt_crystallised")
+        self.assertEqual(br.branch_of("jt", 0.05, 0.1), "jt_disordered")
+        self.assertEqual(br.branch_of("ls_jammed", 0.4, 0.1), "ls_jammed")
+        self.assertIsNone(br.branch_of("experiment", 0.0, 0.1))
+
+
+class Rules(unittest.TestCase):
+    def test_constants_come_from_the_rules_file(self):
+        rules = paper_rules.load()
+        self.assertEqual(pc.RLP, tuple(rules["intervals"]["rlp"]))
+        self.assertEqual(pc.SHARP_Z, rules["fit"]["sharp_z"])
+        self.assertEqual(set(pc.TRANSITIONS), {cid for cid, _ in pc.CLAIMS if cid in rules["transitions"]})
+
+    def test_missing_section_is_an_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "claims.yaml")
+            with open(path, "w") as f:
+                f.write("intervals: {}\n")
+            with self.assertRaises(paper_rules.RulesError) as e:
+                paper_rules.load(path)
+        self.assertIn("missing section", str(e.exception))
+
+
+class Calibration(unittest.TestCase):
+    """Every transition rule on the fixture's layout and errors, 200 seeded draws per family: smooth nulls are
+    rarely "reproduced", the original's change mostly is, and a rule that misses either target is capped."""
+
+    @classmethod
+    def setUpClass(cls):
+        data = pc.Data(FIXTURES)
+        cls.cal = dict(pc.RULES["calibration"], simulations=200)
+        cls.rows = []
+        for cid in pc.TRANSITIONS:
+            cls.rows += pcal.calibrate_rule(cid, data, cls.cal, scan=False)
+        cls.summaries = pcal.summaries(cls.rows, cls.cal)
+
+    def test_every_transition_rule_is_calibrated(self):
+        self.assertEqual(set(self.summaries), set(pc.TRANSITIONS))
+        for r in self.rows:
+            self.assertEqual(r["simulations"], 200)
+
+    def test_one_curve_nulls_are_rarely_reproduced(self):
+        for r in self.rows:
+            if r["family"] in ("line", "quadratic", "inverse"):
+                self.assertLessEqual(r["reproduced"], 0.10, (r["rule"], r["family"]))
+
+    def test_rules_meet_the_targets_or_are_capped(self):
+        for cid, s in self.summaries.items():
+            if s.cap is None:
+                self.assertLessEqual(s.false, 0.10, cid)
+                self.assertGreaterEqual(s.power, 0.70, cid)
+            else:
+                self.assertTrue(s.cap.startswith("capped at partly"), cid)
+        # The fixture's planted RLP changes are large against its errors: these rules meet both targets.
+        for cid in ("delta_rlp", "k_rlp", "chi_rlp"):
+            self.assertIsNone(self.summaries[cid].cap, cid)
+
+    def test_a_capped_rule_never_says_reproduced(self):
+        results = pc.evaluate(pc.Data(FIXTURES), self.summaries)
+        for r in results:
+            s = self.summaries.get(r.id)
+            if s is not None and s.cap:
+                self.assertNotEqual(r.verdict, pc.REPRODUCED, r.id)
+                self.assertEqual(r.capped, s.cap)
+
+    def test_wilson_interval(self):
+        lo, hi = pcal.wilson(0, 200)
+        self.assertAlmostEqual(lo, 0.0, delta=1e-15)
+        self.assertAlmostEqual(hi, 1.959963985 ** 2 / (200 + 1.959963985 ** 2), delta=1e-9)  # exact for k = 0
+        lo, hi = pcal.wilson(100, 200)
+        self.assertAlmostEqual(0.5 - lo, hi - 0.5, delta=1e-12)
 
 
 class Formatting(unittest.TestCase):

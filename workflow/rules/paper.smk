@@ -17,15 +17,41 @@ rule paper:
         [f"results/paper/{t}-table.tex" for t in PAPER_TABLES],
 
 
+rule claims_calibration:
+    """How often each transition rule says "reproduced" under smooth nulls, and finds the original's change, on
+    this run's own points and errors (paper_calibration.py; a table like every table: in the manifest)."""
+    input:
+        points="results/tables/points.tsv",
+        sums=sums("tables", "points"),
+        rules=CLAIM_RULES,
+        code=[f"workflow/scripts/{m}.py" for m in ("paper_calibration", "paper_claims", "paper_branches",
+                                                   "paper_stats", "paper_rules", "paper_latex", "paper_tsv")],
+    output:
+        table="results/tables/claims_calibration.tsv",
+        sidecar=sums("tables", "claims_calibration"),
+    log:
+        "results/logs/claims_calibration.log",
+    params:
+        python=PYTHON,
+    shell:
+        "(workflow/scripts/sums.sh check {input.sums}"
+        " && {params.python} {input.code[0]} --points {input.points} --rules {input.rules} --out {output.table}"
+        " && workflow/scripts/sums.sh seal {output.sidecar} {output.table}) 2> {log}"
+
+
 rule paper_claims:
     """Each claim of the original against this run, with a verdict by the rules of paper_claims.py."""
     input:
         points="results/tables/points.tsv",
         **{"global": "results/tables/global.tsv"},
         cutoffs="figures/fig_cutoffs.tsv",
-        sums=[sums("tables", "points"), sums("tables", "global"), sums("figures", "fig_cutoffs")],
+        calibration="results/tables/claims_calibration.tsv",
+        sums=[sums("tables", "points"), sums("tables", "global"), sums("figures", "fig_cutoffs"),
+              sums("tables", "claims_calibration")],
         # A shell rule: snakemake reruns it on a changed estimator or verdict rule only if the code is an input.
-        code=[f"workflow/scripts/{m}.py" for m in ("paper_claims", "paper_stats", "paper_latex", "paper_tsv")],
+        code=[f"workflow/scripts/{m}.py" for m in ("paper_claims", "paper_stats", "paper_latex", "paper_tsv",
+                                                   "paper_rules", "paper_branches")],
+        rules=CLAIM_RULES,
     output:
         PAPER_CLAIMS,
         sidecar=sums("paper", "claims"),
@@ -38,7 +64,7 @@ rule paper_claims:
     shell:
         "(workflow/scripts/sums.sh check {input.sums}"
         " && {params.python} {input.code[0]} --points {input.points} --global {input.global}"
-        " --cutoffs {input.cutoffs} --out-dir {params.out}"
+        " --cutoffs {input.cutoffs} --rules {input.rules} --calibration {input.calibration} --out-dir {params.out}"
         " && workflow/scripts/sums.sh seal {output.sidecar} {params.sealed}) 2> {log}"
 
 

@@ -17,8 +17,12 @@ PAPER_FIGURES = _paper_figures()
 if sorted(PAPER_FIGURES) != sorted(FIGURES):
     sys.exit("granpack workflow: the paper shows figures " + " ".join(sorted(PAPER_FIGURES))
              + " but the workflow makes " + " ".join(sorted(FIGURES)))
+# The claims' frozen rules: one file, checked here against its schema before any rule runs.
+CLAIM_RULES = "workflow/config/claims.yaml"
+validate(yaml.safe_load(Path(CLAIM_RULES).read_text(encoding="utf-8")), "../schemas/claims.schema.yaml")
 PAPER_CLAIMS = ["results/paper/claims/claims.tsv", "results/paper/claims/table.tex",
-                "results/paper/claims/macros.tex"]
+                "results/paper/claims/macros.tex", "results/paper/claims/calibration.tex",
+                "results/paper/claims/nots.tex"]
 # The workflow's tables the paper prints whole (paper_table.py: every row, escaped; columns and digits chosen
 # only for width). Caption macros are defined in the paper's sources.
 PAPER_TABLES = {

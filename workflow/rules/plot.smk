@@ -5,7 +5,7 @@
 FIGURES = ["fig1_pq", "fig2_delta", "fig3_sigma", "fig4_k", "fig5_chi", "fig6_sigmaN", "fig7_global",
            "fig_entropy", "fig_cutoffs", "fig_volumes", "fig_stability", "fig_speed"]
 CHECKSUMMED_FIGURES = [f for f in FIGURES if f != "fig_speed"]  # the speed chart's table is timings
-TABLES = ["packings", "points", "global", "stability", "precision"]
+TABLES = ["packings", "points", "global", "stability", "precision", "claims_calibration"]
 FIGURE_FILES = [f"figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
 SIDECARS = sorted(
     {sums("packings", s) for s in all_static_stems() + all_global_stems() + speed_analysed_stems() + fcc_stems()}

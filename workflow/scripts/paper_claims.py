@@ -20,42 +20,51 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import paper_branches as br  # noqa: E402
 import paper_latex as tex  # noqa: E402
+import paper_rules  # noqa: E402
 import paper_stats as st  # noqa: E402
 from paper_tsv import TableError, die, read_table  # noqa: E402
 
 # The workflow's tables this script reads, and the columns it needs from each.
 POINT_STATS = ("rho", "p2", "p3", "p4", "p5", "delta", "sigma_v", "k_moment", "k_mle", "chi_moment")
 TABLES = {
-    "points": ("series", "point", "label", "status") + tuple(c for k in POINT_STATS for c in (k, k + "_se")),
+    "points": ("series", "point", "label", "status", "replicates", "crystalline_fraction")
+    + tuple(c for k in POINT_STATS for c in (k, k + "_se")),
     "global": ("n", "rate", "runs", "rho", "rho_se", "sigma_over_sqrt_n", "sigma_over_sqrt_n_se",
                "k_glob_per_grain", "k_glob_per_grain_se", "chi_glob", "chi_glob_se"),
     "cutoffs": ("series", "point", "status", "cutoff", "rho", "rho_se", "delta", "delta_se"),
 }
 NON_NUMERIC = {"series", "point", "label", "status", "se_method", "stem"}
 
-# Verdict rules (quoted in the paper through claims-macros.tex).
+# Verdict rules: workflow/config/claims.yaml (frozen, quoted in the paper through the claims macros).
 SIMULATED = ("ls_arrested", "ls_jammed", "jt")
-RLP = (0.545, 0.565)          # "rho ~ 0.555": the claimed location, to the precision the original quotes it
-RLP_P2P4 = (0.55, 0.56)       # "between rho = 0.55 and 0.56"
-RCP = (0.635, 0.655)          # "rho ~ 0.645"
-WINDOW_RLP = (0.40, 0.62)     # points a breakpoint fit near RLP sees
-WINDOW_RCP = (0.58, 0.75)     # ... near RCP
-MIN_SIDE = 3                  # points on each side of a breakpoint, at least
-REACH = 5                     # ... and at most (the nearest ones to the gap)
-SHARP_Z = 3.0                 # a change is sharp when its jump or slope change is this many errors from zero
-POISSON_K = 5.586             # Gilbert (1962), the original's value at rho = 0
-Z_AGREE = 2.0                 # a value agrees with a claimed one within this many standard errors
-Z_NEAR = 4.0                  # ... and is close (partly) within this many
-LINEAR_R2 = 0.97              # "about linearly": weighted R^2 of a line at least this
-JAMMED_K = (11.0, 15.0)       # "between 11 and 15 when jammed"
-COLLAPSE_P = 0.01             # sigma_v(N)/sqrt(N) collapses at a rate when the chi^2 test across N gives p >= this
-SHARE_REPRODUCED = 0.8        # share of points (rates, cutoffs, samples) that must pass for "reproduced"
-SHARE_PARTLY = 0.5            # ... for "partly"
-KAUZMANN = (0.65, 0.67)       # "rho_K ~ 0.66"
-DENSE_FROM = 0.60             # the dense branch whose compactivity is extrapolated to zero
-EXPERIMENT_Z = 3.0            # an experiment lies on the simulated curve within this many combined errors
-FCC = 0.7405                  # pi/sqrt(18): no packing of equal spheres is denser, so no bound above it says anything
+BRANCHES = ("ls_arrested", "ls_jammed", "jt_disordered", "jt_crystallised")
+
+
+def use_rules(rules):
+    """Set the module's rule constants from a rules mapping (paper_rules.load())."""
+    global RULES, RLP, RLP_P2P4, RCP, KAUZMANN, WINDOW_RLP, WINDOW_RCP, MIN_SIDE, REACH, SHARP_Z, STUDENT_T
+    global POISSON_K, POISSON_REL_TOL, Z_AGREE, Z_NEAR, LINEAR_R2, JAMMED_K, K_RANGE, KS_MAX, COLLAPSE_P
+    global SHARE_REPRODUCED, SHARE_PARTLY, DENSE_FROM, EXPERIMENT_Z, FCC, LS_RANGE, RANGE_TOL, CRYSTALLINE
+    global TRANSITIONS, DRAWS, SEED, PARTLY_Z
+    RULES = rules
+    iv, win, fit, val = rules["intervals"], rules["windows"], rules["fit"], rules["values"]
+    RLP, RLP_P2P4, RCP, KAUZMANN = (tuple(iv[k]) for k in ("rlp", "rlp_pq", "rcp", "kauzmann"))
+    WINDOW_RLP, WINDOW_RCP = tuple(win["rlp"]), tuple(win["rcp"])
+    MIN_SIDE, REACH, SHARP_Z, STUDENT_T = fit["min_side"], fit["reach"], float(fit["sharp_z"]), fit["student_t"]
+    DRAWS, SEED, PARTLY_Z = fit["draws"], fit["seed"], float(fit["partly_z"])
+    POISSON_K, POISSON_REL_TOL = val["poisson_k"], val["poisson_rel_tol"]
+    Z_AGREE, Z_NEAR, LINEAR_R2 = val["z_agree"], val["z_near"], val["linear_r2"]
+    JAMMED_K, K_RANGE, KS_MAX = tuple(val["jammed_k"]), tuple(val["k_range"]), val["ks_max"]
+    COLLAPSE_P, SHARE_REPRODUCED, SHARE_PARTLY = val["collapse_p"], val["share_reproduced"], val["share_partly"]
+    DENSE_FROM, EXPERIMENT_Z, FCC = val["dense_from"], val["experiment_z"], val["fcc"]
+    LS_RANGE, RANGE_TOL = tuple(val["ls_range"]), val["range_tol"]
+    CRYSTALLINE = rules["branches"]["crystalline_threshold"]
+    TRANSITIONS = rules["transitions"]
+
+
+use_rules(paper_rules.load())
 
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not"
 
@@ -67,6 +76,7 @@ class Data:
     def __init__(self, paths):
         self.paths = paths
         self.tables = {}
+        self._crystal = None
 
     def rows(self, name):
         if name not in self.tables:
@@ -77,12 +87,36 @@ class Data:
         return self.tables[name]
 
     def curve(self, name, column, series=SIMULATED, window=(-math.inf, math.inf), where=None):
+        """The points (rho, value, error) of a table's rows; a mean over replicates gets its Student t error
+        (paper_branches.point_error)."""
         pts = []
         for r in self.rows(name):
             if r["series"] in series and (where is None or where(r)) and r["rho"] is not None \
                     and r[column] is not None and window[0] <= r["rho"] <= window[1]:
-                pts.append((r["rho"], r[column], r.get(column + "_se")))
+                se = br.point_error(r.get(column + "_se"), r.get("replicates"), r.get("se_method"), STUDENT_T)
+                pts.append((r["rho"], r[column], se))
         return st.Curve(pts)
+
+    def crystalline(self, row):
+        """A point's mean crystalline fraction (the cutoff table's rows take their point's)."""
+        if "crystalline_fraction" in row:
+            return row["crystalline_fraction"]
+        if self._crystal is None:
+            self._crystal = {(r["series"], r["point"]): r.get("crystalline_fraction") for r in self.rows("points")}
+        return self._crystal.get((row["series"], row["point"]))
+
+    def branch(self, row):
+        return br.branch_of(row["series"], self.crystalline(row), CRYSTALLINE)
+
+    def branch_curves(self, name, column, window, where=None):
+        """{branch: Curve} of the simulated points in the window, each branch apart (BRANCHES order)."""
+        out = {}
+        for b in BRANCHES:
+            c = self.curve(name, column, window=window,
+                           where=lambda r, b=b: self.branch(r) == b and (where is None or where(r)))
+            if len(c):
+                out[b] = c
+        return out
 
 
 def _header(path):
@@ -106,6 +140,9 @@ class Result:
         self.verdict, self.reproduced, self.method, self.reason = verdict, reproduced, method, reason
         self.numbers = numbers or {}
         self.testable = testable
+        self.qualifier = ""          # "between protocols": a change seen only between branches
+        self.calibration = None      # the rule's calibration summary (paper_calibration.Summary), if any
+        self.capped = None           # why the verdict is capped at "partly" (the calibration missed a target)
 
 
 def untestable(cid, group, original, method, short, reason, numbers=None):
@@ -127,25 +164,8 @@ def packings(count):
 # ---------------------------------------------------------------- verdict rules
 
 def verdict_location(fit, claimed, sign=0):
-    """A sharp change claimed inside `claimed` (lo, hi).
-
-    reproduced: the breakpoint lies in the claimed interval and the change there is sharp (|z| >= SHARP_Z), with
-    the claimed sign if any. partly: it lies in the interval but is not sharp, or it is sharp and either within one
-    interval width of it or with a 95% interval that overlaps it. not: anything else, or too few points.
-    """
-    if fit is None:
-        return NOT
-    lo, hi = claimed
-    w = hi - lo
-    z, direction = change_z(fit)
-    sharp = z is not None and z >= SHARP_Z and (sign == 0 or direction == sign)
-    inside = lo <= fit["location"] <= hi
-    near = lo - w <= fit["location"] <= hi + w or (fit["ci"][0] <= hi and fit["ci"][1] >= lo)
-    if inside and sharp:
-        return REPRODUCED
-    if inside or (near and sharp):
-        return PARTLY
-    return NOT
+    """The location rule (paper_branches.verdict_location) at this file's sharpness threshold."""
+    return br.verdict_location(fit, claimed, SHARP_Z, sign, partly_z=PARTLY_Z)
 
 
 def verdict_value(z, rel=None, rel_tol=None):
@@ -168,47 +188,102 @@ def verdict_share(passed, total):
     return REPRODUCED if share >= SHARE_REPRODUCED else PARTLY if share >= SHARE_PARTLY else NOT
 
 
-def change_z(fit):
-    """Significance and sign of the change at a breakpoint: the larger of |jump|/se and |slope change|/se."""
-    best, sign = None, 0
-    for value, se in ((fit["jump"], fit["jump_se"]), (fit["slope_change"], fit["slope_change_se"])):
-        if se is not None and se > 0:
-            z = abs(value) / se
-            if best is None or z > best:
-                best, sign = z, (1 if value > 0 else -1)
-    return best, sign
+change_z = br.change_z
 
 
 # ---------------------------------------------------------------- claims
 
-def transition(data, cid, group, column, label, claimed, window, original, sign=0):
-    curve = data.curve("points", column, window=window)
-    method = f"two-line fit of {label}, $\\rho\\in[{window[0]:.2f},{window[1]:.2f}]$"
-    # A change can only be located where the run has packings on both sides of the claimed interval.
-    below, above = sides(curve, claimed)
-    if below < MIN_SIDE or above < MIN_SIDE:
+BRANCH_LABEL = {"ls_arrested": "LS arrested", "ls_jammed": "LS jammed", "jt_disordered": "JT disordered",
+                "jt_crystallised": "JT crystallised", "pooled": "pooled"}
+
+
+def transition_rule(cid, claimed=None, sign=None):
+    """The branch-aware rule of a transition claim (paper_branches.Rule) from claims.yaml."""
+    t = TRANSITIONS[cid]
+    return br.Rule(claimed or RULES["intervals"][t["interval"]], t["sign"] if sign is None else sign, MIN_SIDE,
+                   REACH, SHARP_Z, RULES["branches"]["between_min_points"],
+                   RULES["calibration"]["interval_draws"], PARTLY_Z)
+
+
+def deciding_fit(judged):
+    """The fit the table reports: the best branch fit (verdict, then |z|), else the pooled one."""
+    best = None
+    for name, (fit, v) in judged["fits"].items():
+        key = (br.RANK[v], change_z(fit)[0] or 0.0)
+        if best is None or key > best[0]:
+            best = (key, name, fit)
+    if best is not None and (best[0][0] == 2 or judged["pooled"] is None or not judged["between"]):
+        return best[1], best[2]
+    return ("pooled", judged["pooled"]) if judged["pooled"] is not None else (best[1], best[2]) if best else \
+        (None, None)
+
+
+def describe_fit(name, fit, verdict):
+    z, _ = change_z(fit)
+    return (f"{BRANCH_LABEL[name]}: break {fit['location']:.4f} (between {fit['bracket'][0]:.4f} and "
+            f"{fit['bracket'][1]:.4f}), jump {fit['jump']:.4g} +- {fit['jump_se'] or 0:.2g}, slope change "
+            f"{fit['slope_change']:.4g} +- {fit['slope_change_se'] or 0:.2g}, z {z if z is not None else 0:.1f}: "
+            f"{verdict}")
+
+
+def transition(data, cid, group, label, original, table="points", where=None):
+    """A sharp change claimed inside an interval, judged with the branches apart (paper_branches.Rule.judge)."""
+    spec = TRANSITIONS[cid]
+    column, window = spec["column"], RULES["windows"][spec["window"]]
+    claimed = RULES["intervals"][spec["interval"]]
+    rule = transition_rule(cid)
+    curves = data.branch_curves(table, spec["column"] if table == "points" else column, window, where)
+    method = f"two-line fit of {label} per branch, $\\rho\\in[{window[0]:.2f},{window[1]:.2f}]$"
+    pooled = st.Curve([p for c in curves.values() for p in c.points])
+    below, above = sides(pooled, claimed)
+    judged = rule.judge(curves, DRAWS, SEED)
+    if not judged["testable"]:
         return untestable(cid, group, original, method, f"{below} below, {above} above",
                           f"{packings(below)} below and {above} above the claimed interval in the window; the "
-                          f"test needs {MIN_SIDE} on each side", {"points": len(curve)})
-    fit = st.breakpoint(curve, MIN_SIDE, REACH)
-    verdict = verdict_location(fit, claimed, sign)
+                          f"test needs {MIN_SIDE} on each side", {"points": len(pooled)})
+    name, fit = deciding_fit(judged)
+    # The interval the table reports, of the deciding fit only (the judgement computes one only if it needs it).
+    fit = st.breakpoint(curves[name] if name != "pooled" else pooled, MIN_SIDE, REACH, DRAWS, SEED)
+    verdict = judged["verdict"]
     z, direction = change_z(fit)
-    jump = st.largest_jump(curve)
+    jump = st.largest_jump(pooled)
     places = 3
+    where_found = BRANCH_LABEL[name]
     reproduced = (f"${tex.number(fit['location'], places)}$ "
                   f"${tex.interval(fit['ci'][0], fit['ci'][1], places)}$, "
-                  f"$z={tex.number(z, 1) if z is not None else 'n/a'}$")
-    reason = (f"break between rho={fit['bracket'][0]:.4f} and {fit['bracket'][1]:.4f}; jump {fit['jump']:.4g}"
-              f" +- {fit['jump_se'] or 0:.2g}; slope change {fit['slope_change']:.4g} +- "
-              f"{fit['slope_change_se'] or 0:.2g}; errors from {fit['error_source']}; largest adjacent jump "
-              f"between {jump[0]:.4f} and {jump[1]:.4f}")
-    if sign and direction != sign:
-        reason += "; the change has the opposite sign to the claim"
+                  f"$z={tex.number(z, 1) if z is not None else 'n/a'}$ ({where_found})")
+    parts = []
+    for b, c in curves.items():
+        if b in judged["fits"]:
+            parts.append(describe_fit(b, *judged["fits"][b]))
+        else:
+            lo, hi = sides(c, claimed)
+            parts.append(f"{BRANCH_LABEL[b]}: {lo} below, {hi} above: not fitted")
+    if judged["pooled"] is not None:
+        parts.append(describe_fit("pooled", judged["pooled"], judged["pooled_verdict"]))
+    compared, differ, worst, pair = judged["compared"]
+    if pair:
+        parts.append(f"equal density: {differ} of {compared} {BRANCH_LABEL[pair[0]]} points off the "
+                     f"{BRANCH_LABEL[pair[1]]} curve by >= {SHARP_Z:g} errors (largest {worst:.1f})")
+    if not judged["fits"]:
+        parts.append(f"no branch has {MIN_SIDE} points on each side of the interval: a change within one branch "
+                     "cannot be located")
+    if sign_of(cid) and direction != sign_of(cid):
+        parts.append("the change has the opposite sign to the claim")
     numbers = {"location": tex.number(fit["location"], places), "ci_lo": tex.number(fit["ci"][0], places),
                "ci_hi": tex.number(fit["ci"][1], places), "z": tex.number(z, 1) if z is not None else "n/a",
                "bracket_lo": tex.number(fit["bracket"][0], 4), "bracket_hi": tex.number(fit["bracket"][1], 4),
-               "jump_lo": tex.number(jump[0], 3), "jump_hi": tex.number(jump[1], 3), "points": len(curve)}
-    return Result(cid, group, None, original, verdict, reproduced, method, reason, numbers)
+               "jump_lo": tex.number(jump[0], 3), "jump_hi": tex.number(jump[1], 3), "points": len(pooled),
+               "branch": where_found, "branches_fitted": len(judged["fits"]), "between": int(judged["between"]),
+               "compared": compared, "differ": differ}
+    r = Result(cid, group, None, original, verdict, reproduced, method, "; ".join(parts), numbers)
+    r.qualifier = "between protocols" if judged["between"] else ""
+    r.branches_fitted = len(judged["fits"])
+    return r
+
+
+def sign_of(cid):
+    return TRANSITIONS[cid]["sign"] if cid in TRANSITIONS else 0
 
 
 def claim_k_poisson(data):
@@ -312,39 +387,20 @@ def claim_chi_trend(data):
 
 
 def claim_kauzmann(data):
-    curve = data.curve("points", "chi_moment", series=("ls_jammed", "jt"), window=(DENSE_FROM, 0.75))
-    method = (f"zero of a weighted line through $\\chi$ of jammed LS and JT packings, $\\rho\\ge{DENSE_FROM:.2f}$"
-              " (a $\\Lambda$-free bound)")
-    original = "$\\approx0.66$"
-
-    def zero(c):
-        line = st.weighted_line(c)
-        if line is None or line["slope"] >= 0:
-            return None
-        return -line["intercept"] / line["slope"]
-
-    est = zero(curve)
-    sig = st.error_bars(curve, 2)
-    if sig is None:
-        return untestable("kauzmann", "compactivity", original, method, f"{len(curve)} dense points",
-                          f"{len(curve)} dense points; a line with a residual needs 3")
-    if est is None:
-        return Result("kauzmann", "compactivity", None, original, NOT, "no decreasing dense branch", method,
-                      f"{len(curve)} dense points; their compactivity does not fall")
-    draws = st.monte_carlo(curve, zero, sig)
-    lo, hi = st.percentile(draws, 2.5), st.percentile(draws, 97.5)
-    overlaps = lo <= KAUZMANN[1] and hi >= KAUZMANN[0]
-    # A bound above the crystal's density constrains nothing: no packing of equal spheres gets there.
-    verdict = REPRODUCED if KAUZMANN[0] <= est <= KAUZMANN[1] else \
-        NOT if est > FCC else PARTLY if est > RCP[1] or overlaps else NOT
-    reproduced = f"${tex.number(est, 3)}$ ${tex.interval(lo, hi, 3)}$"
-    reason = f"{len(curve)} points; {len(draws)} of {st.DRAWS} draws had a falling line"
-    if est > FCC:  # uninformative rather than contradicted: counted with the claims the run cannot test
-        reason += f"; the bound lies above the crystal's {FCC}, so it says nothing"
-        reproduced += ", above any packing: no bound"
-    return Result("kauzmann", "compactivity", None, original, verdict, reproduced, method, reason,
-                  {"estimate": tex.number(est, 3), "ci_lo": tex.number(lo, 3), "ci_hi": tex.number(hi, 3),
-                   "points": len(curve)}, testable=est <= FCC)
+    """Declared not testable (2026-12-18, before the default run was read): the original's rho_K is where the
+    entropy S = k [1 + ln(chi / Lambda^3)] of the disordered packings reaches "the order of one" configuration,
+    and where S vanishes moves with the undetermined constant Lambda (S changes by -3 k ln(Lambda / d)): over
+    Lambda in [0.5, 2] d the zero of S along the dense branch sweeps the whole jammed range and beyond. The
+    estimator of Anikeenko et al. that the original cites needs the configurational entropy of the Delaunay
+    simplices' shapes, which this project does not compute. The Lambda-free bound tried before (the zero of a
+    line through chi of the dense branch) lies near 0.70-0.73 for any k like the original's, so it could not
+    pass either."""
+    method = "entropy zero of the dense branch (depends on $\\Lambda$)"
+    return untestable("kauzmann", "compactivity", "$\\approx0.66$", method, "declared before any run",
+                      "the zero of S = k[1 + ln(chi/Lambda^3)] moves with the undetermined Lambda (S shifts by "
+                      "-3k ln(Lambda/d)), so any rho_K is reached by some Lambda; the Anikeenko et al. estimator "
+                      "needs the Delaunay simplices' configurational entropy, not computed here; a Lambda-free "
+                      "bound (zero of a line through chi) lies at 0.70-0.73 and cannot pass")
 
 
 def _largest_n(rows):
@@ -444,12 +500,12 @@ def claim_chi_coincide(data):
     reproduced = f"${tex.number(est, 3)}$"
     reason = f"{len(st.zero_crossings(ratio))} crossing(s)"
     if sig is not None:
-        draws = st.monte_carlo(ratio, nearest_crossing, sig)
+        draws = st.monte_carlo(ratio, nearest_crossing, sig, DRAWS, SEED)
         if draws:
             lo, hi = st.percentile(draws, 2.5), st.percentile(draws, 97.5)
             reproduced += f" ${tex.interval(lo, hi, 3)}$"
             numbers.update(ci_lo=tex.number(lo, 3), ci_hi=tex.number(hi, 3))
-            reason += f"; {len(draws)} of {st.DRAWS} draws cross"
+            reason += f"; {len(draws)} of {DRAWS} draws cross"
     w = RCP[1] - RCP[0]
     verdict = REPRODUCED if RCP[0] <= est <= RCP[1] else PARTLY if RCP[0] - w <= est <= RCP[1] + w else NOT
     return Result("chi_coincide_rcp", "global", None, original, verdict, reproduced, method, reason, numbers)
@@ -474,7 +530,7 @@ def claim_kglob_peak(data):
     numbers = {"estimate": tex.number(est, 3), "points": len(curve)}
     reproduced = f"${tex.number(est, 3)}$"
     if sig is not None:
-        draws = st.monte_carlo(curve, argmax, sig)
+        draws = st.monte_carlo(curve, argmax, sig, DRAWS, SEED)
         lo, hi = st.percentile(draws, 2.5), st.percentile(draws, 97.5)
         reproduced += f" ${tex.interval(lo, hi, 3)}$"
         numbers.update(ci_lo=tex.number(lo, 3), ci_hi=tex.number(hi, 3))
@@ -489,36 +545,36 @@ def claim_kglob_peak(data):
 def claim_cutoffs(data):
     rows = data.rows("cutoffs")
     cutoffs = sorted({r["cutoff"] for r in rows})
-    method = "the $\\Delta$ RLP rule at each cutoff"
+    method = "the $\\Delta$ RLP rule (branches apart) at each cutoff"
     passed = 0
     locations = []
     short = []
+    rule = transition_rule("delta_rlp")
     for c in cutoffs:
-        curve = data.curve("cutoffs", "delta", window=WINDOW_RLP, where=lambda r, c=c: r["cutoff"] == c)
-        # The same test as the Delta claim at RLP (transition()), sides included: a cutoff whose curve lacks
-        # points on either side of RLP cannot pass, and when none has them the claim is not testable.
-        below, above = sides(curve, RLP)
-        if below < MIN_SIDE or above < MIN_SIDE:
-            short.append(f"{c:g} ({below} below, {above} above)")
+        # The same test as the Delta claim at RLP (transition()): branches apart, sides included. A cutoff none of
+        # whose branches has points on both sides of RLP cannot pass; when none has them the claim is not testable.
+        curves = data.branch_curves("cutoffs", "delta", WINDOW_RLP, where=lambda r, c=c: r["cutoff"] == c)
+        judged = rule.judge(curves, 0, SEED)
+        if not judged["fits"]:
+            pooled = st.Curve([p for cv in curves.values() for p in cv.points])
+            below, above = sides(pooled, RLP)
+            short.append(f"{c:g} ({below} below, {above} above; no branch with {MIN_SIDE} each side)")
             continue
-        fit = st.breakpoint(curve, MIN_SIDE, REACH)
-        v = verdict_location(fit, RLP)
-        passed += v == REPRODUCED
-        if fit is not None:
-            locations.append(fit["location"])
+        passed += judged["verdict"] == REPRODUCED
+        locations += [f["location"] for f, _ in judged["fits"].values()]
     original = "cutoffs $1.05$--$1.4$"
     if not cutoffs:
         return untestable("cutoffs", "geometry", original, method, "no cutoff sweep", "empty table")
     numbers = {"passed": passed, "tested": len(cutoffs), "min": tex.number(cutoffs[0], 2),
                "max": tex.number(cutoffs[-1], 2)}
     if len(short) == len(cutoffs):
-        return untestable("cutoffs", "geometry", original, method, "too few points at every cutoff",
-                          f"the test needs {MIN_SIDE} packings on each side of RLP; cutoffs: {'; '.join(short)}",
-                          numbers)
+        return untestable("cutoffs", "geometry", original, method, "no branch spans RLP at any cutoff",
+                          f"the test needs {MIN_SIDE} packings of one branch on each side of RLP; cutoffs: "
+                          f"{'; '.join(short)}", numbers)
     verdict = verdict_share(passed, len(cutoffs))
     span = f", breaks ${tex.number(min(locations), 3)}$--${tex.number(max(locations), 3)}$" if locations else ""
     reproduced = f"{passed}/{len(cutoffs)} cutoffs{span}"
-    reason = f"cutoffs {', '.join(f'{c:g}' for c in cutoffs)}; {passed} reproduce the RLP break of Delta"
+    reason = f"cutoffs {', '.join(f'{c:g}' for c in cutoffs)}; {passed} reproduce the RLP break of Delta within a branch"
     if short:
         reason += f"; too few points at {'; '.join(short)}"
     return Result("cutoffs", "geometry", None, original, verdict, reproduced, method, reason, numbers)
@@ -587,28 +643,43 @@ CLAIMS = [
 ORIG_RLP, ORIG_RCP = "$\\approx0.555$", "$\\approx0.645$"
 
 
-def evaluate(data):
+def apply_calibration(results, summaries):
+    """Attach each rule's calibration; cap at "partly" a rule that misses the false-reproduced or power target.
+    The cutoff sweep applies the Delta-at-RLP rule at each cutoff, so it takes that rule's calibration."""
+    for r in results:
+        s = summaries.get("delta_rlp" if r.id == "cutoffs" else r.id)
+        if s is None:
+            continue
+        r.calibration = s
+        if s.cap:
+            r.capped = s.cap
+            if r.verdict == REPRODUCED:
+                r.verdict = PARTLY
+                r.reason += f"; {s.cap}"
+
+
+def evaluate(data, calibration=None):
     t = transition
     out = {
-        "p2_rlp": t(data, "p2_rlp", "geometry", "p2", "$p(2)$", RLP_P2P4, WINDOW_RLP, "$0.55$--$0.56$"),
-        "p4_rlp": t(data, "p4_rlp", "geometry", "p4", "$p(4)$", RLP_P2P4, WINDOW_RLP, "$0.55$--$0.56$"),
-        "p3_rcp": t(data, "p3_rcp", "geometry", "p3", "$p(3)$", RCP, WINDOW_RCP, ORIG_RCP),
-        "p5_rcp": t(data, "p5_rcp", "geometry", "p5", "$p(5)$", RCP, WINDOW_RCP, ORIG_RCP),
-        "delta_rlp": t(data, "delta_rlp", "geometry", "delta", "$\\Delta$", RLP, WINDOW_RLP, ORIG_RLP),
-        "delta_rcp": t(data, "delta_rcp", "geometry", "delta", "$\\Delta$", RCP, WINDOW_RCP, ORIG_RCP),
+        "p2_rlp": t(data, "p2_rlp", "geometry", "$p(2)$", "$0.55$--$0.56$"),
+        "p4_rlp": t(data, "p4_rlp", "geometry", "$p(4)$", "$0.55$--$0.56$"),
+        "p3_rcp": t(data, "p3_rcp", "geometry", "$p(3)$", ORIG_RCP),
+        "p5_rcp": t(data, "p5_rcp", "geometry", "$p(5)$", ORIG_RCP),
+        "delta_rlp": t(data, "delta_rlp", "geometry", "$\\Delta$", ORIG_RLP),
+        "delta_rcp": t(data, "delta_rcp", "geometry", "$\\Delta$", ORIG_RCP),
         "cutoffs": claim_cutoffs(data),
         "exp_pq": claim_experiments(data, "exp_pq", ("p2", "p3", "p4", "p5"), "$p(2)$--$p(5)$"),
-        "sigma_rlp": t(data, "sigma_rlp", "voronoi", "sigma_v", "$\\sigma_v$", RLP, WINDOW_RLP, ORIG_RLP),
-        "sigma_rcp": t(data, "sigma_rcp", "voronoi", "sigma_v", "$\\sigma_v$", RCP, WINDOW_RCP, ORIG_RCP),
+        "sigma_rlp": t(data, "sigma_rlp", "voronoi", "$\\sigma_v$", ORIG_RLP),
+        "sigma_rcp": t(data, "sigma_rcp", "voronoi", "$\\sigma_v$", ORIG_RCP),
         "k_poisson": claim_k_poisson(data),
         "k_linear": claim_k_linear(data),
-        "k_rlp": t(data, "k_rlp", "voronoi", "k_moment", "$k$", RLP, WINDOW_RLP, ORIG_RLP, sign=-1),
+        "k_rlp": t(data, "k_rlp", "voronoi", "$k$", ORIG_RLP),
         "k_jammed_range": claim_k_jammed_range(data),
-        "k_rcp": t(data, "k_rcp", "voronoi", "k_moment", "$k$", RCP, WINDOW_RCP, ORIG_RCP, sign=-1),
+        "k_rcp": t(data, "k_rcp", "voronoi", "$k$", ORIG_RCP),
         "exp_k": claim_experiments(data, "exp_k", ("k_moment",), "$k$"),
         "chi_trend": claim_chi_trend(data),
-        "chi_rlp": t(data, "chi_rlp", "compactivity", "chi_moment", "$\\chi$", RLP, WINDOW_RLP, ORIG_RLP),
-        "chi_rcp": t(data, "chi_rcp", "compactivity", "chi_moment", "$\\chi$", RCP, WINDOW_RCP, ORIG_RCP),
+        "chi_rlp": t(data, "chi_rlp", "compactivity", "$\\chi$", ORIG_RLP),
+        "chi_rcp": t(data, "chi_rcp", "compactivity", "$\\chi$", ORIG_RCP),
         "kauzmann": claim_kauzmann(data),
         "collapse": claim_collapse(data),
         "sigma1_differs": claim_sigma1_differs(data),
@@ -621,16 +692,32 @@ def evaluate(data):
         r.claim = text
         results.append(r)
     assert not out, f"claims without a statement: {sorted(out)}"
+    if calibration is not None:
+        apply_calibration(results, calibration)
     return results
 
 
 # ---------------------------------------------------------------- output
 
+def calibration_cells(r):
+    """false reproduced, partly under nulls, power, smallest step with the target power (units of the
+    original's change), cap: as the TSV gives them ("-" for a rule without calibration)."""
+    c = r.calibration
+    if c is None:
+        return ["-"] * 5
+    step = "-" if c.min_factor is None else f"{c.min_factor:.2f}"
+    if c.min_factor is None:
+        step = f">{c.max_factor:g}"
+    return [f"{c.false:.4f}", f"{c.partly:.4f}", f"{c.power:.4f}", step, c.cap or "-"]
+
+
 def write_tsv(results, path):
-    cols = ("id", "group", "verdict", "original", "reproduced", "method", "reason")
-    lines = ["\t".join(cols)]
+    cols = ("id", "group", "verdict", "qualifier", "original", "reproduced", "method", "reason")
+    extra = ("false_reproduced", "partly_under_nulls", "power", "min_step", "cap")
+    lines = ["\t".join(cols + extra)]
     for r in results:
-        lines.append("\t".join(str(getattr(r, c)).replace("\t", " ") for c in cols))
+        cells = [str(getattr(r, c) or ("-" if c == "qualifier" else "")).replace("\t", " ") for c in cols]
+        lines.append("\t".join(cells + calibration_cells(r)))
     tex.write_atomic(path, "\n".join(lines) + "\n")
 
 
@@ -641,8 +728,74 @@ def write_table(results, path):
     text (tests/paper/check_pdf.sh matches them)."""
     out = ["% Generated by workflow/scripts/paper_claims.py; do not edit.\n"]
     for i, r in enumerate(results, 1):
+        c = r.calibration
+        cal = "--" if c is None else f"{{\\footnotesize {100 * c.false:.1f}/{100 * c.power:.0f}}}"
+        note = ""
+        if r.qualifier:
+            note += f" {{\\footnotesize({r.qualifier})}}"
+        if r.capped:
+            note += "$^\\dagger$"
+        # The verdict ends the row's first line (tests/paper/check_pdf.sh): the notes come before it.
         out.append(f"{i} & {r.claim} & {r.original} & {r.reproduced} & [\\texttt{{\\detokenize{{{r.id}}}}}]"
-                   f" {r.method} & \\verdict{{{r.verdict}}} \\\\\n")
+                   f" {r.method} & {cal} & {note.strip()}{'~' if note else ''}\\verdict{{{r.verdict}}} \\\\\n")
+    tex.write_atomic(path, "".join(out))
+
+
+def write_calibration_table(results, path):
+    """The calibration of every calibrated rule, as rows of the paper's calibration longtable."""
+    out = ["% Generated by workflow/scripts/paper_claims.py from results/tables/claims_calibration.tsv.\n"]
+    for r in results:
+        c = r.calibration
+        if c is None or r.id == "cutoffs":
+            continue
+        step = f"${c.min_factor:.2f}$" if c.min_factor is not None else f"$>{c.max_factor:g}$"
+        spec = TRANSITIONS[r.id]
+        out.append(f"\\texttt{{\\detokenize{{{r.id}}}}} & {spec['kind']} ${spec['size']:g}$ & "
+                   f"${100 * c.false:.1f}$ $[{100 * c.false_lo:.1f},{100 * c.false_hi:.1f}]$ ({c.false_family}) & "
+                   f"${100 * c.partly:.0f}$ & ${100 * c.power:.1f}$ $[{100 * c.power_lo:.1f},{100 * c.power_hi:.1f}]$"
+                   f" & {step} & {c.branches_fitted} & {'capped' if c.cap else 'meets'} \\\\\n")
+    tex.write_atomic(path, "".join(out))
+
+
+def why_not(r):
+    """Why a claim is "not": a finding, a limit of size or statistics (with what would decide it), or a limit
+    of the test. From the claim's own result and its calibration, so the text cannot contradict the table."""
+    c = r.calibration
+    if not r.testable:
+        if r.id == "kauzmann":
+            return "a limit of the test", "declared not testable before any run: " + tex.escape(r.reason)
+        return "a limit of this run's layout", ("the run lacks the points the test needs (" + tex.escape(r.reason)
+                                                 + "); a profile with them would decide it")
+    if c is not None and c.power < RULES["calibration"]["min_power"]:
+        if c.min_factor is None:
+            more = (f"no change up to {c.max_factor:g} times the original's is found with "
+                    f"{100 * RULES['calibration']['min_power']:g}\\% power")
+        else:
+            f = c.min_factor
+            more = (f"the smallest change found with {100 * RULES['calibration']['min_power']:g}\\% power is "
+                    f"{f:.2f} times the original's, so errors {f:.1f} times smaller (about {max(f * f, 1):.0f} "
+                    "times the replicates, or larger packings) would decide it")
+        return "a limit of size and statistics", (f"runs like this one show the original's change to this rule in "
+                                                  f"{100 * c.power:.0f}\\% of cases; {more}")
+    if c is not None:
+        return "a finding", (f"the rule finds a change of the original's size in {100 * c.power:.0f}\\% of runs "
+                             "like this one, and this run shows none: " + tex.escape(r.reason))
+    return "a finding at this run's precision", ("the rule is a stated threshold on values or shares (not "
+                                                 "calibrated): " + tex.escape(r.reason))
+
+
+def write_nots(results, path):
+    """The results' discussion of every "not": one item per claim, with its kind and reason."""
+    nots = [(i, r) for i, r in enumerate(results, 1) if r.verdict == NOT]
+    out = ["% Generated by workflow/scripts/paper_claims.py; do not edit.\n"]
+    if not nots:
+        out.append("No claim is judged \\emph{not} in this run.\n")
+    else:
+        out.append("\\begin{itemize}\n")
+        for i, r in nots:
+            kind, text = why_not(r)
+            out.append(f"  \\item Claim {i} ({r.claim}, \\texttt{{\\detokenize{{{r.id}}}}}): {kind}. {text}.\n")
+        out.append("\\end{itemize}\n")
     tex.write_atomic(path, "".join(out))
 
 
@@ -674,6 +827,21 @@ def write_macros(results, path, data=None):
         for k, v in r.numbers.items():
             m.set(f"claims/{r.id}/{k}", v)
     m.set("claims/total", len(results))
+    cal = [r for r in results if r.calibration is not None and r.id != "cutoffs"]
+    for r in cal:
+        c = r.calibration
+        m.set(f"claims/{r.id}/false", tex.number(100 * c.false, 1))
+        m.set(f"claims/{r.id}/power", tex.number(100 * c.power, 0))
+        m.set(f"claims/{r.id}/min_step", tex.number(c.min_factor, 2) if c.min_factor is not None else
+              f"more than {c.max_factor:g}")
+    m.set("calibration/rules", len(cal))
+    m.set("calibration/capped", sum(r.calibration.cap is not None for r in cal))
+    m.set("calibration/expected_false", tex.number(sum(r.calibration.false for r in cal), 2))
+    m.set("calibration/expected_false_mean", tex.number(sum(r.calibration.false_mean for r in cal), 2))
+    m.set("calibration/meets", ", ".join(f"\\texttt{{\\detokenize{{{r.id}}}}}" for r in cal
+                                         if r.calibration.cap is None) or "none")
+    m.set("claims/count/between", sum(bool(r.qualifier) for r in results))
+    m.set("claims/count/capped", sum(bool(r.capped) for r in results))
     for k, v in counts.items():
         m.set(f"claims/count/{k}", v)
     m.set("claims/count/untestable", sum(not r.testable for r in results))
@@ -684,8 +852,19 @@ def write_macros(results, path, data=None):
              "z_near": Z_NEAR, "linear_r2": LINEAR_R2, "jammed_k_lo": JAMMED_K[0], "jammed_k_hi": JAMMED_K[1],
              "collapse_p": COLLAPSE_P, "share_reproduced": SHARE_REPRODUCED, "share_partly": SHARE_PARTLY,
              "kauzmann_lo": KAUZMANN[0], "kauzmann_hi": KAUZMANN[1], "dense_from": DENSE_FROM,
-             "experiment_z": EXPERIMENT_Z, "draws": st.DRAWS, "seed": st.SEED, "poisson_k": POISSON_K,
-             "fcc": FCC}
+             "experiment_z": EXPERIMENT_Z, "draws": DRAWS, "seed": SEED, "poisson_k": POISSON_K,
+             "fcc": FCC, "partly_z": PARTLY_Z, "crystalline": CRYSTALLINE,
+             "between_min_points": RULES["branches"]["between_min_points"], "k_range_lo": K_RANGE[0],
+             "k_range_hi": K_RANGE[1], "ks_max": KS_MAX, "ls_range_lo": LS_RANGE[0], "ls_range_hi": LS_RANGE[1],
+             "range_tol": RANGE_TOL}
+    cal = RULES["calibration"]
+    rules.update({f"calibration_{k}": v for k, v in cal.items() if not isinstance(v, list)})
+    rules["calibration_scan"] = ", ".join(f"{f:g}" for f in cal["scan_factors"])
+    rules["calibration_max_false_percent"] = 100 * cal["max_false_reproduced"]
+    rules["calibration_min_power_percent"] = 100 * cal["min_power"]
+    for cid, t in TRANSITIONS.items():
+        rules[f"{cid}_size"] = t["size"]
+        rules[f"{cid}_kind"] = t["kind"]
     for k, v in rules.items():
         m.set(f"rules/{k}", f"{v:g}" if isinstance(v, float) else v)
     m.write(path)
@@ -697,14 +876,23 @@ def main():
     ap.add_argument("--global", dest="global_", required=True, help="results/tables/global.tsv")
     ap.add_argument("--cutoffs", required=True, help="figures/fig_cutoffs.tsv (p(q) and Delta at every cutoff)")
     ap.add_argument("--out-dir", required=True, help="where claims.tsv, table.tex and macros.tex go")
+    ap.add_argument("--rules", default=paper_rules.DEFAULT, help="the frozen rules (workflow/config/claims.yaml)")
+    ap.add_argument("--calibration", help="results/tables/claims_calibration.tsv (paper_calibration.py)")
     a = ap.parse_args()
     try:
+        use_rules(paper_rules.load(a.rules))
         data = Data({"points": a.points, "global": a.global_, "cutoffs": a.cutoffs})
-        results = evaluate(data)
-    except TableError as e:
+        summaries = None
+        if a.calibration:
+            import paper_calibration as pcal
+            summaries = pcal.summaries(pcal.read(a.calibration), RULES["calibration"])
+        results = evaluate(data, summaries)
+    except (TableError, paper_rules.RulesError) as e:
         die(str(e))
     write_tsv(results, os.path.join(a.out_dir, "claims.tsv"))
     write_table(results, os.path.join(a.out_dir, "table.tex"))
+    write_calibration_table(results, os.path.join(a.out_dir, "calibration.tex"))
+    write_nots(results, os.path.join(a.out_dir, "nots.tex"))
     write_macros(results, os.path.join(a.out_dir, "macros.tex"), data)
 
 

@@ -137,6 +137,11 @@ def two_line_fit(xs, ys, ws, min_side=3, reach=None, known_errors=True):
     f, i, a, b, left, right, residual = best
     scale = max(1.0, residual) if known_errors else residual
     at = 0.5 * (xs[i - 1] + xs[i])
+    # How much better the two lines fit than one smooth bend (a quadratic) through the same points: curvature
+    # alone is not a sharp change. Its square is chi^2-like in the errors, scaled as the jump's error is.
+    quad = quadratic_sse(xs[a:b], ys[a:b], ws[a:b])
+    gain = max(0.0, quad - (left.sse + right.sse)) if quad is not None else 0.0
+    beyond = math.sqrt(gain / scale) if scale > 0 else math.inf
     return {
         "split": i,
         "location": at,
@@ -152,7 +157,39 @@ def two_line_fit(xs, ys, ws, min_side=3, reach=None, known_errors=True):
         "residual_per_dof": residual,
         "n_left": i - a,
         "n_right": b - i,
+        "beyond_quadratic_z": beyond,
     }
+
+
+def quadratic_sse(xs, ys, ws):
+    """Weighted squared residual of the least-squares quadratic through the points; None if under-determined."""
+    n = len(xs)
+    if n < 4:
+        return None
+    x0 = sum(xs) / n
+    s = [0.0] * 5
+    t = [0.0] * 3
+    for x, y, w in zip(xs, ys, ws):
+        u = x - x0
+        p = w
+        for k in range(5):
+            s[k] += p
+            if k < 3:
+                t[k] += p * y
+            p *= u
+    a = [[s[0], s[1], s[2]], [s[1], s[2], s[3]], [s[2], s[3], s[4]]]
+    det = (a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+           + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]))
+    if abs(det) < 1e-300:
+        return None
+    c = []
+    for col in range(3):  # Cramer's rule: three unknowns
+        m = [row[:] for row in a]
+        for r in range(3):
+            m[r][col] = t[r]
+        c.append((m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                  + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) / det)
+    return sum(w * (y - c[0] - c[1] * (x - x0) - c[2] * (x - x0) ** 2) ** 2 for x, y, w in zip(xs, ys, ws))
 
 
 def percentile(values, q):
