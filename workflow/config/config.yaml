@@ -86,9 +86,9 @@ cost:
     rates:             [500.0, 0.5, 0.05, 0.01, 0.0032, 0.001, 0.0003]
     seconds_per_grain: [3.2e-4, 3.1e-4, 5.9e-4, 1.9e-3, 5.2e-3, 1.68e-2, 5.7e-2]
   ls_arrested:                    # to reach phi at rate G = `rate`; at another rate it scales with rate / G
-    rate: 0.001
-    fractions:         [0.1, 0.3, 0.45, 0.55]
-    seconds_per_grain: [3.6e-4, 9.7e-4, 1.77e-3, 2.8e-3]
+    rate: 0.001                   # (0.61: 0.55's cost times 8.39 / 5.25 s, the ratio measured 2026-12-18 at
+    fractions:         [0.1, 0.3, 0.45, 0.55, 0.61]          # N = 2000, seed 3, machine shared)
+    seconds_per_grain: [3.6e-4, 9.7e-4, 1.77e-3, 2.8e-3, 4.5e-3]
   jt:                             # to finish at contraction C
     contractions:      [0.01, 0.001, 0.0001, 0.00001, 0.000001]
     seconds_per_grain: [4.0e-5, 4.5e-5, 1.1e-4, 6.7e-4, 6.6e-3]

@@ -153,7 +153,7 @@ properties:
         required: [rate, fractions, replicates]
         properties:
           rate: {$ref: "#/$defs/rate"}
-          fractions: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 0.58}, minItems: 1, uniqueItems: true}
+          fractions: {type: array, items: {type: number, exclusiveMinimum: 0, maximum: 0.64}, minItems: 1, uniqueItems: true}
           replicates: {type: integer, minimum: 2}
       jt:
         type: object

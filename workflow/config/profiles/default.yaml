@@ -47,7 +47,9 @@ static:
   ls_jammed:
     rates: [500.0, 50.0, 5.0, 0.5, 0.05, 0.0232, 0.01, 0.005, 0.0032, 0.002, 0.001]
     replicates: 3
-  ls_arrested: {rate: 0.001, fractions: [0.1, 0.2, 0.3, 0.4, 0.45, 0.5, 0.53, 0.55], replicates: 3}
+  # Arrested past RLP (0.57-0.61: at G = 0.001 the growth jams only at 0.647), so that a change at RLP can be
+  # located within the arrested branch and compared with the jammed one at equal density (claims, branches).
+  ls_arrested: {rate: 0.001, fractions: [0.1, 0.2, 0.3, 0.4, 0.45, 0.5, 0.53, 0.55, 0.57, 0.59, 0.61], replicates: 3}
   jt:
     n: 2000
     contractions: [0.01, 0.001, 0.0001, 0.00001, 0.000001]
@@ -67,6 +69,9 @@ static:
     ls_arrested:0.45: 6
     ls_arrested:0.53: 5
     ls_arrested:0.55: 7
+    ls_arrested:0.57: 6           # as the points just below (0.53: 5, 0.55: 7), before a run measured them
+    ls_arrested:0.59: 6
+    ls_arrested:0.61: 6
     jt:0.01: 33
     jt:0.001: 8
     jt:0.0001: 6

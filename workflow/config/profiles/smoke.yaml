@@ -14,7 +14,7 @@ precision:                        # deliberately loose: 2-3 replicates per point
 static:
   n: 250
   ls_jammed:   {rates: [500.0, 0.5, 0.05, 0.01], replicates: 2}
-  ls_arrested: {rate: 0.01, fractions: [0.1, 0.3, 0.45, 0.55], replicates: 2}
+  ls_arrested: {rate: 0.01, fractions: [0.1, 0.3, 0.45, 0.55, 0.58], replicates: 2}   # 0.58: past RLP
   jt:          {n: 250, contractions: [0.01, 0.001], replicates: 2}
   poisson:     {n: 5000, replicates: 2}
   distributions: [poisson, ls_arrested:0.3, ls_jammed:500, ls_jammed:0.01, jt:0.001, exp:finney1970]
