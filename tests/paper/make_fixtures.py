@@ -44,7 +44,7 @@ def model(quantity, rho):
     if quantity == "p2":
         return 0.20 - 0.10 * rho if below else 0.12 - 0.9 * (rho - RLP) if mid else 0.04 + 0.5 * (rho - RCP)
     if quantity == "p3":
-        return 0.25 + 0.05 * rho if below else 0.29 + 0.05 * rho if mid else 0.30 - 3.0 * (rho - RCP)
+        return 0.30 - 0.05 * rho if below else 0.47 - 0.30 * rho if mid else 0.30 - 3.0 * (rho - RCP)
     if quantity == "p4":
         return 0.20 + 0.30 * rho if below else 0.42 + 1.0 * (rho - RLP) if mid else 0.51 + 3.0 * (rho - RCP)
     if quantity == "p5":

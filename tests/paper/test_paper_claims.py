@@ -464,6 +464,12 @@ class Calibration(unittest.TestCase):
                 self.assertNotEqual(r.verdict, pc.REPRODUCED, r.id)
                 self.assertEqual(r.capped, s.cap)
 
+    def test_seeded(self):
+        # The same table and rules give the same rows (the seed is claims.yaml's and the rule's name).
+        data = pc.Data(FIXTURES)
+        cal = dict(self.cal, simulations=30, scan_simulations=10)
+        self.assertEqual(pcal.calibrate_rule("k_rlp", data, cal), pcal.calibrate_rule("k_rlp", data, cal))
+
     def test_wilson_interval(self):
         lo, hi = pcal.wilson(0, 200)
         self.assertAlmostEqual(lo, 0.0, delta=1e-15)

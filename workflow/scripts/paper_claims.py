@@ -286,6 +286,61 @@ def sign_of(cid):
     return TRANSITIONS[cid]["sign"] if cid in TRANSITIONS else 0
 
 
+def claim_pq_trends(data):
+    """"Opposite trends for p(2), p(3) and p(4), p(5)": weighted lines through every simulated point of the
+    disordered branches (crystallised JT apart) between RLP and RCP, rho in [RLP bottom, RCP top], where the
+    original's jammed simulations and experiments lie (below RLP the arrested p(3) rises as p(2) falls)."""
+    window = (RLP[0], RCP[1])
+    method = (f"weighted lines of $p(2)$--$p(5)$ (disordered branches), $\\rho\\in[{window[0]:.2f},{window[1]:.3f}]$;"
+              f" signs $p(2),p(3)$ against $p(4),p(5)$, each $|z|\\ge{SHARP_Z:g}$")
+    original = "opposite trends"
+    slopes = {}
+    for q in (2, 3, 4, 5):
+        curve = data.curve("points", f"p{q}", window=window,
+                           where=lambda r: data.branch(r) in ("ls_arrested", "ls_jammed", "jt_disordered"))
+        line = st.weighted_line(curve)
+        if line is None:
+            return untestable("pq_trends", "geometry", original, method, f"{len(curve)} points",
+                              f"{len(curve)} points for p({q}); a line needs 3")
+        slopes[q] = (line["slope"], line["slope"] / line["slope_se"] if line["slope_se"] else math.inf)
+    sign = {q: 1 if v[0] > 0 else -1 for q, v in slopes.items()}
+    pattern = sign[2] == sign[3] == -sign[4] == -sign[5]
+    significant = all(abs(z) >= SHARP_Z for _, z in slopes.values())
+    verdict = REPRODUCED if pattern and significant else PARTLY if pattern else NOT
+    reproduced = ", ".join(f"$p({q})$ ${'+' if sign[q] > 0 else '-'}$" for q in (2, 3, 4, 5))
+    reason = "; ".join(f"p({q}) slope {v[0]:.4g} (z {v[1]:.1f})" for q, v in slopes.items())
+    return Result("pq_trends", "geometry", None, original, verdict, reproduced, method, reason,
+                  {f"z{q}": tex.number(v[1], 1) for q, v in slopes.items()})
+
+
+def claim_ls_range(data):
+    """"Growth rates 500 to 1e-5 give jammed packings between 0.56 and 0.65": the loosest and densest jammed LS
+    points against each end, within RANGE_TOL; a run whose slowest rate is faster than the original's can only
+    partly test the dense end."""
+    rows = [r for r in data.rows("points") if r["series"] == "ls_jammed" and r["rho"] is not None]
+    method = f"loosest and densest jammed LS points against $[{LS_RANGE[0]:g},{LS_RANGE[1]:g}]$, $\\pm{RANGE_TOL:g}$"
+    original = f"${LS_RANGE[0]:g}$--${LS_RANGE[1]:g}$"
+    if len(rows) < 2:
+        return untestable("ls_range", "geometry", original, method, f"{len(rows)} jammed points",
+                          "a range needs two jammed LS points")
+    def rate(point):
+        try:
+            return float(point)
+        except ValueError:  # a point named otherwise (the synthetic fixtures): no rate to report
+            return math.nan
+    rates = {r["rho"]: rate(r["point"]) for r in rows}
+    lo, hi = min(rates), max(rates)
+    slowest = min(rates.values())
+    low_ok, high_ok = abs(lo - LS_RANGE[0]) <= RANGE_TOL, abs(hi - LS_RANGE[1]) <= RANGE_TOL
+    verdict = REPRODUCED if low_ok and high_ok else PARTLY if low_ok and hi < LS_RANGE[1] and slowest > 1e-5 \
+        else NOT
+    reason = f"loosest {lo:.4f} at G={rates[lo]:g}, densest {hi:.4f} at G={rates[hi]:g}; slowest rate {slowest:g}"
+    if not high_ok and slowest > 1e-5:
+        reason += " (the original's slowest is 1e-5: the dense end needs slower rates, e.g. the paper profile)"
+    return Result("ls_range", "geometry", None, original, verdict, f"${tex.number(lo, 3)}$--${tex.number(hi, 3)}$",
+                  method, reason, {"lo": tex.number(lo, 3), "hi": tex.number(hi, 3)})
+
+
 def claim_k_poisson(data):
     rows = [r for r in data.rows("points") if r["series"] == "poisson" and r["k_moment"] is not None]
     method = "moment $k$ of Poisson points against Gilbert's value"
@@ -621,6 +676,8 @@ CLAIMS = [
     ("delta_rlp", "$\\Delta$ changes sharply at RLP"),
     ("delta_rcp", "$\\Delta$ changes sharply at RCP"),
     ("cutoffs", "the $p(q)$ features hold for every cutoff in $1.05$--$1.4$"),
+    ("pq_trends", "$p(2)$, $p(3)$ and $p(4)$, $p(5)$ follow opposite trends with $\\rho$"),
+    ("ls_range", "LS growth rates give jammed packings from $0.56$ to $0.65$"),
     ("exp_pq", "experiments and simulations share $p(q)$ at equal $\\rho$"),
     ("sigma_rlp", "$\\sigma_v$ changes abruptly at $\\rho\\approx0.555$"),
     ("sigma_rcp", "$\\sigma_v$ changes abruptly at $\\rho\\approx0.645$"),
@@ -685,6 +742,8 @@ def evaluate(data, calibration=None):
         "sigma1_differs": claim_sigma1_differs(data),
         "kglob_peak": claim_kglob_peak(data),
         "chi_coincide_rcp": claim_chi_coincide(data),
+        "pq_trends": claim_pq_trends(data),
+        "ls_range": claim_ls_range(data),
     }
     results = []
     for cid, text in CLAIMS:
