@@ -822,8 +822,8 @@ def why_not(r):
     c = r.calibration
     if not r.testable:
         if r.id == "kauzmann":
-            return "a limit of the test", "declared not testable before any run: " + tex.escape(r.reason)
-        return "a limit of this run's layout", ("the run lacks the points the test needs (" + tex.escape(r.reason)
+            return "a limit of the test", "Declared not testable before any run: " + tex.escape(r.reason)
+        return "a limit of this run's layout", ("The run lacks the points the test needs (" + tex.escape(r.reason)
                                                  + "); a profile with them would decide it")
     if c is not None and c.power < RULES["calibration"]["min_power"]:
         if c.min_factor is None:
@@ -834,12 +834,12 @@ def why_not(r):
             more = (f"the smallest change found with {100 * RULES['calibration']['min_power']:g}\\% power is "
                     f"{f:.2f} times the original's, so errors {f:.1f} times smaller (about {max(f * f, 1):.0f} "
                     "times the replicates, or larger packings) would decide it")
-        return "a limit of size and statistics", (f"runs like this one show the original's change to this rule in "
+        return "a limit of size and statistics", (f"Runs like this one show the original's change to this rule in "
                                                   f"{100 * c.power:.0f}\\% of cases; {more}")
     if c is not None:
-        return "a finding", (f"the rule finds a change of the original's size in {100 * c.power:.0f}\\% of runs "
+        return "a finding", (f"The rule finds a change of the original's size in {100 * c.power:.0f}\\% of runs "
                              "like this one, and this run shows none: " + tex.escape(r.reason))
-    return "a finding at this run's precision", ("the rule is a stated threshold on values or shares (not "
+    return "a finding at this run's precision", ("The rule is a stated threshold on values or shares (not "
                                                  "calibrated): " + tex.escape(r.reason))
 
 
