@@ -412,6 +412,19 @@ class Rules(unittest.TestCase):
         self.assertEqual(pc.SHARP_Z, rules["fit"]["sharp_z"])
         self.assertEqual(set(pc.TRANSITIONS), {cid for cid, _ in pc.CLAIMS if cid in rules["transitions"]})
 
+    def test_schema_checks_the_rules_file(self):
+        # The workflow validates claims.yaml against its schema at start (paper_common.smk): the file passes, a
+        # negative threshold or an unknown key does not.
+        from snakemake.utils import validate
+        schema = os.path.join(ROOT, "workflow", "schemas", "claims.schema.yaml")
+        rules = paper_rules.load()
+        validate(rules, schema)
+        for section, key, value in (("fit", "sharp_z", -1.0), ("values", "unknown", 1.0)):
+            bad = paper_rules.load()
+            bad[section][key] = value
+            with self.assertRaises(Exception, msg=key):
+                validate(bad, schema)
+
     def test_missing_section_is_an_error(self):
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "claims.yaml")
