@@ -381,6 +381,24 @@ class Branches(unittest.TestCase):
         self.assertEqual(j["fits"], {})
         self.assertEqual((j["verdict"], j["between"]), (pc.PARTLY, True))
 
+    def test_branches_apart_at_equal_density(self):
+        # Arrested packings on one smooth line past RLP, jammed ones 0.1 (10 errors) above it at the same
+        # densities: neither branch bends, but at equal density they differ, which is "partly (between protocols)".
+        arrested = st.Curve([(x, 2.0 - x, 0.01) for x in (0.40, 0.45, 0.50, 0.53, 0.55, 0.57, 0.59, 0.61)])
+        jammed = st.Curve([(x, 2.1 - x, 0.01) for x in (0.562, 0.575, 0.59, 0.605, 0.62)])
+        rule = br.Rule(pc.RLP, 0, pc.MIN_SIDE, pc.REACH, pc.SHARP_Z, 2, 50, pc.PARTLY_Z,
+                       [("ls_arrested", "ls_jammed")])
+        j = rule.judge({"ls_arrested": arrested, "ls_jammed": jammed}, 200, 1)
+        self.assertNotEqual(j["fits"]["ls_arrested"][1], pc.REPRODUCED)
+        compared, differ, worst, pair = j["compared"]
+        # The jammed points inside the arrested range (0.562-0.605; 0.62 lies beyond it) against the arrested
+        # curve interpolated between neighbours (error hypot((1-t) 0.01, t 0.01)): z = 0.1 / sqrt(0.01^2 + that),
+        # between 0.1 / (0.01 sqrt 2) = 7.07 (on a point) and 0.1 / (0.01 sqrt 1.5) = 8.16 (midway).
+        self.assertEqual((compared, differ, pair), (4, 4, ("ls_jammed", "ls_arrested")))
+        self.assertGreaterEqual(worst, 0.1 / (0.01 * math.sqrt(2)) - 1e-9)
+        self.assertLessEqual(worst, 0.1 / (0.01 * math.sqrt(1.5)) + 1e-9)
+        self.assertEqual((j["verdict"], j["between"]), (pc.PARTLY, True))
+
     def test_change_within_one_branch_is_reproduced(self):
         xs = (0.40, 0.45, 0.50, 0.53, 0.55, 0.57, 0.59, 0.61)
         arrested = st.Curve([(x, 1.0 if x < 0.555 else 1.5, 0.01) for x in xs])

@@ -36,6 +36,12 @@ branches:
   # Two branches differ at equal density where at least this many points of one lie this many combined errors
   # (fit.sharp_z) from the other's curve interpolated at their rho: the evidence for "partly (between protocols)".
   between_min_points: 2
+  # Which branches are compared at equal density, per claimed interval: at RLP the arrested packings past 0.555
+  # against the jammed ones (the protocols the original's RLP separates); at RCP no two disordered branches meet
+  # across the interval (their difference elsewhere says nothing about RCP), so only the pooled fit counts.
+  equal_density:
+    rlp: [[ls_arrested, ls_jammed]]
+    rlp_pq: [[ls_arrested, ls_jammed]]
 
 values:
   poisson_k: 5.586             # Gilbert (1962), the original's value at rho = 0

@@ -14,6 +14,10 @@ $defs:
     minItems: 2
     maxItems: 2
   probability: {type: number, minimum: 0, maximum: 1}
+  branch: {type: string, enum: [ls_arrested, ls_jammed, jt_disordered, jt_crystallised]}
+  pairs:
+    type: array
+    items: {type: array, items: {$ref: "#/$defs/branch"}, minItems: 2, maxItems: 2}
   positive: {type: number, exclusiveMinimum: 0}
   count: {type: integer, minimum: 1}
   transition:
@@ -60,8 +64,15 @@ properties:
   branches:
     type: object
     additionalProperties: false
-    required: [names, crystalline_threshold, between_min_points]
+    required: [names, crystalline_threshold, between_min_points, equal_density]
     properties:
+      equal_density:
+        type: object
+        additionalProperties: false
+        properties:
+          rlp: {$ref: "#/$defs/pairs"}
+          rlp_pq: {$ref: "#/$defs/pairs"}
+          rcp: {$ref: "#/$defs/pairs"}
       between_min_points: {$ref: "#/$defs/count"}
       names:
         type: array

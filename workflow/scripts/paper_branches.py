@@ -109,8 +109,9 @@ class Rule:
     """The constants of one transition rule (claims.yaml) and its judgement of a set of branch curves."""
 
     def __init__(self, claimed, sign, min_side, reach, sharp_z, between_min_points, interval_draws=100,
-                 partly_z=2.0):
+                 partly_z=2.0, pairs=()):
         self.claimed, self.sign, self.partly_z = tuple(claimed), sign, partly_z
+        self.pairs = [tuple(p) for p in pairs]  # the branches compared at equal density (none: no comparison)
         self.min_side, self.reach, self.sharp_z = min_side, reach, sharp_z
         self.between_min_points = between_min_points
         self.interval_draws = interval_draws
@@ -141,28 +142,25 @@ class Rule:
         return fit, verdict_location(fit, self.claimed, self.sharp_z, self.sign, ci, self.partly_z)
 
     def differ(self, curves):
-        """Where two branches overlap in rho: the points of one off the other's interpolated curve by sharp_z
-        combined errors. Returns (pairs compared, points that differ, largest |z|, the pair's names)."""
+        """The rule's pairs of branches where they overlap in rho: the points of one off the other's interpolated
+        curve by sharp_z combined errors. Returns (points compared, points that differ, largest |z|, the pair)."""
         best = (0, 0, 0.0, None)
-        names = [n for n in curves if len(curves[n]) >= 2]
-        for i, a in enumerate(names):
-            for b in names[i + 1:]:
-                for one, other in ((a, b), (b, a)):
-                    compared = differ = 0
-                    worst = 0.0
-                    for x, y, se in curves[one].points:
-                        at = st.interpolate(curves[other], x)
-                        if at is None or se is None or at[1] is None:
-                            continue
-                        var = se ** 2 + at[1] ** 2
-                        if var <= 0:
-                            continue
-                        z = abs(y - at[0]) / math.sqrt(var)
-                        compared += 1
-                        differ += z >= self.sharp_z
-                        worst = max(worst, z)
-                    if (differ, compared) > (best[1], best[0]):
-                        best = (compared, differ, worst, (one, other))
+        for a, b in self.pairs:
+            if a not in curves or b not in curves or len(curves[a]) < 2 or len(curves[b]) < 2:
+                continue
+            for one, other in ((a, b), (b, a)):
+                compared = differ = 0
+                worst = 0.0
+                for x, y, se in curves[one].points:
+                    at = st.interpolate(curves[other], x)
+                    if at is None or se is None or at[1] is None or se ** 2 + at[1] ** 2 <= 0:
+                        continue
+                    z = abs(y - at[0]) / math.sqrt(se ** 2 + at[1] ** 2)
+                    compared += 1
+                    differ += z >= self.sharp_z
+                    worst = max(worst, z)
+                if (differ, compared) > (best[1], best[0]):
+                    best = (compared, differ, worst, (one, other))
         return best
 
     def judge(self, curves, draws=0, seed=0):

@@ -2,17 +2,18 @@
 """The claims table: each claim of Aste & Di Matteo against what this run's tables show, with a verdict by rule.
 
     paper_claims.py --points results/tables/points.tsv --global results/tables/global.tsv
-                    --cutoffs figures/fig_cutoffs.tsv --out-dir results/paper/claims
+                    --cutoffs figures/fig_cutoffs.tsv [--rules workflow/config/claims.yaml]
+                    [--calibration results/tables/claims_calibration.tsv] --out-dir results/paper/claims
 
 reads the workflow's tables (the columns named in TABLES) and writes, into the output directory, `claims.tsv`
-(every claim with its estimate, interval, method, verdict and reason), `table.tex` (the rows of the table the
-paper prints) and `macros.tex` (what the paper's text quotes about each claim, and the thresholds of the
-verdict rules, so that the text and the rules cannot drift apart).
+(every claim with its estimate, interval, method, verdict, reason and calibration), `table.tex` (the rows of the
+table the paper prints), `calibration.tex` (the calibration table's rows), `nots.tex` (why each "not") and
+`macros.tex` (what the paper's text quotes about each claim, and the rules, so that text and rules cannot drift).
 
-Transition locations come from the two-line breakpoint fit of paper_stats (a claim's window, Monte Carlo 95%
-interval), never from a figure. The verdict rules are the functions `verdict_*` below; the paper states them by
-quoting the constants through the macros file. A claim whose data the run does not have (e.g. no packings above
-random close packing in a small profile) gets the verdict "not" with that reason: it is never skipped.
+Every threshold is in workflow/config/claims.yaml (use_rules). Transition locations come from the two-line
+breakpoint fit of paper_stats, each branch apart (paper_branches), never from a figure; with a calibration
+(paper_calibration.py) a rule that misses its targets on this run's layout is capped at "partly". A claim whose
+data the run does not have gets the verdict "not" with that reason: it is never skipped.
 """
 import argparse
 import math
@@ -151,10 +152,7 @@ def untestable(cid, group, original, method, short, reason, numbers=None):
                   testable=False)
 
 
-def sides(curve, claimed):
-    """Points of a curve below and above a claimed interval: a change there can only be located with at least
-    MIN_SIDE on each side."""
-    return sum(x < claimed[0] for x in curve.xs()), sum(x > claimed[1] for x in curve.xs())
+sides = br.sides  # points below and above a claimed interval
 
 
 def packings(count):
@@ -200,9 +198,10 @@ BRANCH_LABEL = {"ls_arrested": "LS arrested", "ls_jammed": "LS jammed", "jt_diso
 def transition_rule(cid, claimed=None, sign=None):
     """The branch-aware rule of a transition claim (paper_branches.Rule) from claims.yaml."""
     t = TRANSITIONS[cid]
+    pairs = RULES["branches"]["equal_density"].get(t["interval"], [])
     return br.Rule(claimed or RULES["intervals"][t["interval"]], t["sign"] if sign is None else sign, MIN_SIDE,
                    REACH, SHARP_Z, RULES["branches"]["between_min_points"],
-                   RULES["calibration"]["interval_draws"], PARTLY_Z)
+                   RULES["calibration"]["interval_draws"], PARTLY_Z, pairs)
 
 
 def deciding_fit(judged):
