@@ -209,7 +209,10 @@ class Fixtures(unittest.TestCase):
 
     def test_every_planted_claim_is_found(self):
         wrong = {cid: (r.verdict, r.reason) for cid, r in self.results.items()
-                 if r.verdict != pc.REPRODUCED and cid != "kauzmann"}  # declared not testable
+                 if r.verdict != pc.REPRODUCED and cid not in ("kauzmann", "chi_trend")}
+        # Kauzmann is declared not testable; a falling chi is geometry, capped at partly with its reason.
+        self.assertEqual(self.results["chi_trend"].verdict, pc.PARTLY)
+        self.assertIn("geometry", self.results["chi_trend"].capped)
         self.assertEqual(wrong, {})
 
     def test_planted_locations(self):

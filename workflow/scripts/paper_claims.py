@@ -436,8 +436,17 @@ def claim_chi_trend(data):
     z = line["slope"] / line["slope_se"]
     verdict = REPRODUCED if z <= -SHARP_Z else PARTLY if line["slope"] < 0 else NOT
     reproduced = f"slope ${tex.value_pm(line['slope'], line['slope_se'])}$"
-    return Result("chi_trend", "compactivity", None, "decreasing", verdict, reproduced, method,
-                  f"slope z = {z:.1f}", {"slope": tex.value_pm(line["slope"], line["slope_se"])})
+    r = Result("chi_trend", "compactivity", None, "decreasing", verdict, reproduced, method,
+               f"slope z = {z:.1f}", {"slope": tex.value_pm(line["slope"], line["slope_se"])})
+    # A limit of the test: chi = (Vbar - Vmin) / k falls with rho by geometry alone (the free volume per grain
+    # pi/6/rho - Vmin shrinks while k rises below jamming), so a falling line cannot tell the original's trend,
+    # "sharp peaks within an overall decreasing trend", from any packing's.
+    if r.verdict == REPRODUCED:
+        r.verdict = PARTLY
+        r.capped = ("capped at partly: chi falls with rho by geometry alone (the free volume pi/6/rho - Vmin "
+                    "shrinks), so the line cannot fail for any packing")
+        r.reason += "; " + r.capped
+    return r
 
 
 def claim_kauzmann(data):
