@@ -2,7 +2,7 @@
 # figures/<fig>.pdf and .png from its one table, after checking the table's sidecar. Then the manifest: the
 # union of every sidecar this profile made, rehashed (results/MANIFEST.sha256; make verify).
 
-TABLES = ["packings", "points", "global", "stability", "precision"]
+TABLES = ["packings", "points", "global", "stability", "precision", "claims_calibration"]
 FIGURE_FILES = [f"figures/{f}.{ext}" for f in FIGURES for ext in ("pdf", "png")]
 SIDECARS = sorted(
     {sums("packings", s) for s in all_static_stems() + all_global_stems() + speed_analysed_stems() + fcc_stems()}
