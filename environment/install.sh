@@ -4,9 +4,13 @@
 # Idempotent: with everything present it installs nothing. Needs root, or sudo.
 #   environment/install.sh           install what is missing
 #   environment/install.sh --check   exit 1 if anything is missing, install nothing
+#   environment/install.sh --list cluster-packages.txt [--check]   another list of this folder (the SLURM
+#                                    test's; its versions go to found-versions-cluster-packages.txt)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-mapfile -t wanted < <(grep -v '^\s*#' "$here/debian-packages.txt" | awk 'NF {print $1}')
+list=debian-packages.txt found=found-versions.txt
+if [ "${1:-}" = "--list" ]; then list=$2 found=found-versions-${2%.txt}.txt; shift 2; fi
+mapfile -t wanted < <(grep -v '^\s*#' "$here/$list" | awk 'NF {print $1}')
 
 missing=()
 for p in "${wanted[@]}"; do
@@ -30,4 +34,4 @@ fi
 {
   echo "# Debian packages found by environment/install.sh (package version)"
   for p in "${wanted[@]}"; do printf '%s %s\n' "$p" "$(dpkg-query -W -f='${Version}' "$p")"; done
-} > "$here/found-versions.txt"
+} > "$here/$found"

@@ -64,6 +64,15 @@ if [ -n "$rusage" ] && [ -s "$rusage.tmp.$$" ]; then
   { printf 'wall_s\tuser_s\tsys_s\tmax_rss_kb\n'; tail -n 1 "$rusage.tmp.$$"; } > "$rusage.tmp2.$$"
   mv "$rusage.tmp2.$$" "$rusage"
 fi
+# Test-only (tests/cluster/slurm_local.sh; unset in normal use): the first job sealing the file named by
+# GRANPACK_TEST_DELAY_OUTPUT pauses GRANPACK_TEST_DELAY_SECONDS between its command and its outputs, so that a
+# test can kill it mid-way; GRANPACK_TEST_DELAY_MARK records the pause (SLURM job id) and makes it happen once.
+if [ -n "${GRANPACK_TEST_DELAY_OUTPUT:-}" ] && [[ " ${sealed[*]} " == *" $GRANPACK_TEST_DELAY_OUTPUT "* ]] \
+   && [ ! -e "$GRANPACK_TEST_DELAY_MARK" ]; then
+  echo "${SLURM_JOB_ID:-local} started" > "$GRANPACK_TEST_DELAY_MARK"
+  sleep "$GRANPACK_TEST_DELAY_SECONDS"
+  echo "${SLURM_JOB_ID:-local} finished" >> "$GRANPACK_TEST_DELAY_MARK"
+fi
 if [ $status -ne 0 ] && [ -z "$allow" ]; then
   echo "job.sh: command failed with status $status: $*" >&2
   exit $status
