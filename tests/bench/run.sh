@@ -1,7 +1,7 @@
 #!/bin/bash
 # make bench: runs every tests/bench/bench_*.sh section with the granpack binary, each writing its own
 # machine-readable TSV into results/timing/bench/<section>.tsv, and prints a short table. Timings live in
-# results/timing/, outside the checksummed manifest. Usage: tests/bench/run.sh build/bin/granpack [SECTION...]
+# results/timing/, outside the checksummed manifest; the cost section also refits workflow/config/cost_model.yaml. Usage: tests/bench/run.sh build/bin/granpack [SECTION...]
 set -euo pipefail
 GRANPACK=$(realpath "$1"); shift
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -27,4 +27,9 @@ for s in "${sections[@]}"; do
   echo; echo "== $s"
   bash "$ROOT/tests/bench/bench_$s.sh" > "$OUT/$s.tsv"
   column -t -s $'\t' "$OUT/$s.tsv"
+  # The cost section's product: the cost model the workflow reads (committed; README "Sizing").
+  if [ "$s" = cost ]; then
+    /usr/bin/python3 "$ROOT/tests/bench/fit_cost.py" "$OUT/cost.tsv" "$OUT/machine.tsv" "$ROOT/workflow/config/cost_model.yaml"
+    echo "cost model refitted: workflow/config/cost_model.yaml"
+  fi
 done

@@ -16,8 +16,12 @@ source "$HERE/slurm_daemons.bash"
 WORK=$(mktemp -d /tmp/granpack-slurm.XXXXXX)
 SMK_PID=
 cleanup() {
-  [ -z "$SMK_PID" ] || kill -TERM "$SMK_PID" 2>/dev/null
-  [ -z "$SMK_PID" ] || wait "$SMK_PID" 2>/dev/null
+  # snakemake, told to stop, waits for its running jobs: cancel them (every job of this private cluster).
+  if [ -n "$SMK_PID" ]; then
+    kill -TERM "$SMK_PID" 2>/dev/null
+    scancel --partition=test 2>/dev/null
+    wait "$SMK_PID" 2>/dev/null
+  fi
   slurm_stop
   rm -rf "$WORK"
 }
@@ -32,7 +36,10 @@ echo "slurm_local: single-node SLURM up in $(( $(date +%s) - start )) s ($(sinfo
 
 git clone -q "$SRC" "$WORK/repo" || die "git clone $SRC failed"
 cd "$WORK/repo"
-[ -z "${CCACHE_DIR:-}" ] || ! command -v ccache >/dev/null || export CMAKE_CXX_COMPILER_LAUNCHER=ccache
+# ccache, where the caller has one, shares objects with other builds (paths relative to the clone).
+if [ -n "${CCACHE_DIR:-}" ] && command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR=$WORK/repo
+fi
 
 # The job to kill: one smoke packing, paused 600 s between its command and its outputs.
 victim=results/packings/ls/n250/g0.01/r1.h5

@@ -75,28 +75,15 @@ stability:
     n: 500
     contractions: [1.0e-4, 1.0e-3, 1.0e-2, 0.1, 0.5, 0.9]
 
-# The cost model (CPU seconds per grain of one job, and memory): it sizes the profiles (README, "Sizing";
-# snakemake cost_estimate --config profile=NAME) and gives the SLURM profile each job's time and memory.
-# Between the tabulated points it interpolates log-log, and extrapolates the end segments. Measured here with
-# GNU time (user + system; Intel Xeon, 2 cores shared, load 5-9) on the LS, JT and analysis engines of the
-# branches about to land (N = 500..2000, cost per grain flat in N); refresh it from results/timing/ (the
-# rusage of every job) after a default run.
+# The cost model: CPU seconds and peak memory of one job, fitted by make bench (section cost) into the
+# table named here (provenance inside; workflow/scripts/cost_model.py reads it). It sizes the profiles
+# (snakemake cost_estimate --config profile=NAME; docs/cluster.md) and gives every SLURM job its limits:
+# time = time_margin x estimate + job_overhead_s, at least 1 minute; memory = memory_margin x the command's
+# fitted peak + job_overhead_mb. The overheads are snakemake's own start inside the job (measured: 1.5 s CPU,
+# 10 s wall at load 18 on 2 cores, 80 MB resident).
 cost:
-  ls_jammed:                      # to jam (p > 1e12) at rate G; collisions per grain ~ 260 at G >= 0.5, ~ 1/G below
-    rates:             [500.0, 0.5, 0.05, 0.01, 0.0032, 0.001, 0.0003]
-    seconds_per_grain: [3.2e-4, 3.1e-4, 5.9e-4, 1.9e-3, 5.2e-3, 1.68e-2, 5.7e-2]
-  ls_arrested:                    # to reach phi at rate G = `rate`; at another rate it scales with rate / G
-    rate: 0.001
-    fractions:         [0.1, 0.3, 0.45, 0.55]
-    seconds_per_grain: [3.6e-4, 9.7e-4, 1.77e-3, 2.8e-3]
-  jt:                             # to finish at contraction C
-    contractions:      [0.01, 0.001, 0.0001, 0.00001, 0.000001]
-    seconds_per_grain: [4.0e-5, 4.5e-5, 1.1e-4, 6.7e-4, 6.6e-3]
-  jt_annealed:                    # to finish at contraction C from initial_fraction (measured at N = 2000, 3-5 seeds
-    initial_fraction: 0.85        # each, one core of this machine while the other was busy: 2026-12-17)
-    contractions:      [0.00001, 0.000005, 0.000003, 0.000002, 0.000001]
-    seconds_per_grain: [5.9e-3, 1.15e-2, 1.7e-2, 3.1e-2, 5.7e-2]
-  voronoi_seconds_per_grain: 3.5e-5   # periodic, N = 2000, start-up included
-  cna_seconds_per_grain: 2.0e-5       # the whole cutoff sweep in one pass
-  memory_mb: {base: 200, per_grain_kb: 4}
-  runtime_safety: 3               # SLURM time limit = safety x estimate, at least 5 minutes
+  model: workflow/config/cost_model.yaml
+  time_margin: 3
+  memory_margin: 2
+  job_overhead_s: 30
+  job_overhead_mb: 100

@@ -13,6 +13,10 @@ rule build_granpack:
     params:
         build=lambda w, output: str(Path(output[0]).parents[1]),
     threads: 2
+    resources:
+        # A cold build is 2.5 min on 2 idle cores and ~1 GB per compiler; a loaded node may take 10x.
+        mem_mb=4000,
+        runtime=60,
     shell:
         "(cmake -S . -B {params.build} -DCMAKE_BUILD_TYPE=Release"
         " && cmake --build {params.build} --target granpack -j {threads}"

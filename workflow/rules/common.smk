@@ -293,45 +293,24 @@ def import_options(e):
     return " ".join(opts)
 
 
-# --- the cost model: CPU seconds of one job (README "Sizing"; SLURM time and memory) -------------------------
-def _loglog(xs, ys, x):
-    """Interpolate log y against log x through the tabulated points, extrapolating the end segments."""
-    pts = sorted(zip(map(math.log, xs), map(math.log, ys)))
-    lx = math.log(x)
-    i = 1
-    while i < len(pts) - 1 and lx > pts[i][0]:
-        i += 1
-    (x0, y0), (x1, y1) = pts[i - 1], pts[i]
-    return math.exp(y0 + (y1 - y0) * (lx - x0) / (x1 - x0))
+# --- the cost model: CPU seconds of one job (docs/cluster.md; SLURM time and memory) -----------------------
+sys.path.insert(0, str(Path(workflow.basedir, "scripts")))
+import cost_model  # noqa: E402
+
+COST = cost_model.load(config["cost"])
 
 
 def cpu_seconds(kind, n, param=None, phi=None):
     """CPU seconds of one job; phi: the arrest fraction (lsa) or the initial fraction (annealed jt)."""
-    c = config["cost"]
-    if kind == "ls":
-        return n * _loglog(c["ls_jammed"]["rates"], c["ls_jammed"]["seconds_per_grain"], param)
-    if kind == "lsa":
-        a = c["ls_arrested"]
-        per = _loglog(a["fractions"], a["seconds_per_grain"], phi)
-        return n * per * a["rate"] / param
-    if kind == "jt":
-        t = c["jt_annealed"] if phi is not None else c["jt"]
-        return n * _loglog(t["contractions"], t["seconds_per_grain"], param)
-    if kind == "voronoi":
-        return n * c["voronoi_seconds_per_grain"]
-    if kind == "cna":
-        return n * c["cna_seconds_per_grain"]
-    return 1.0
+    return cost_model.cpu_seconds(COST, kind, n, param, phi)
 
 
 def runtime_min(kind, n, param=None, phi=None):
-    est = cpu_seconds(kind, n, param, phi) * config["cost"]["runtime_safety"]
-    return max(5, math.ceil(est / 60))
+    return cost_model.runtime_min(COST, kind, n, param, phi)
 
 
 def memory_mb(kind, n):
-    m = config["cost"]["memory_mb"]
-    return math.ceil(m["base"] + n * m["per_grain_kb"] / 1024)
+    return cost_model.memory_mb(COST, kind, n)
 
 
 def margin_option(stem):

@@ -142,7 +142,7 @@ rule generate_poisson:
         seed=lambda w: seed(f"poisson/n{w.n}/r{w.rep}"),
     resources:
         mem_mb=lambda w: memory_mb("poisson", int(w.n)),
-        runtime=5,
+        runtime=lambda w: runtime_min("poisson", int(w.n)),
     shell:
         "{params.job} --stdout {output.json} --timing {output.timing} --rusage {output.rusage}"
         " --seal {output.sums} --sealed {output.h5} --sealed {output.json} --"

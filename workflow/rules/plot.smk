@@ -49,8 +49,11 @@ rule manifest:
         SIDECARS,
     output:
         "results/MANIFEST.sha256",
+        run="results/RUN.tsv",
     log:
         "results/logs/manifest.log",
+    params:
+        profile=PROFILE,
     script:
         "../scripts/manifest.py"
 

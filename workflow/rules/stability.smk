@@ -143,6 +143,7 @@ rule stability_ls:
         seed=lambda w: seed(f"stability/ls/n{w.n}/g{w.g}"),  # one trajectory, stopped at each pressure
         h5=lambda w: f"results/stability/ls/n{w.n}/g{w.g}/p{w.p}.h5",
     resources:
+        mem_mb=lambda w: memory_mb("ls", int(w.n)),
         runtime=lambda w: runtime_min("ls", int(w.n), float(w.g)),
     shell:
         "(rm -f {params.h5}"
@@ -176,6 +177,7 @@ rule stability_jt:
         seed=lambda w: seed(f"stability/jt/n{w.n}/c{w.c}"),
         h5=lambda w: f"results/stability/jt/n{w.n}/c{w.c}.h5",
     resources:
+        mem_mb=lambda w: memory_mb("jt", int(w.n)),
         runtime=lambda w: runtime_min("jt", int(w.n), float(w.c)),
     shell:
         "(rm -f {params.h5}"

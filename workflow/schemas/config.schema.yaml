@@ -226,46 +226,10 @@ properties:
   cost:
     type: object
     additionalProperties: false
-    required: [ls_jammed, ls_arrested, jt, jt_annealed, voronoi_seconds_per_grain, cna_seconds_per_grain,
-               memory_mb, runtime_safety]
+    required: [model, time_margin, memory_margin, job_overhead_s, job_overhead_mb]
     properties:
-      ls_jammed:
-        type: object
-        additionalProperties: false
-        required: [rates, seconds_per_grain]
-        properties:
-          rates: {$ref: "#/$defs/rates"}
-          seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
-      ls_arrested:
-        type: object
-        additionalProperties: false
-        required: [rate, fractions, seconds_per_grain]
-        properties:
-          rate: {$ref: "#/$defs/rate"}
-          fractions: {type: array, items: {$ref: "#/$defs/fraction"}}
-          seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
-      jt:
-        type: object
-        additionalProperties: false
-        required: [contractions, seconds_per_grain]
-        properties:
-          contractions: {$ref: "#/$defs/rates"}
-          seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
-      jt_annealed:
-        type: object
-        additionalProperties: false
-        required: [initial_fraction, contractions, seconds_per_grain]
-        properties:
-          initial_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
-          contractions: {$ref: "#/$defs/rates"}
-          seconds_per_grain: {type: array, items: {type: number, exclusiveMinimum: 0}}
-      voronoi_seconds_per_grain: {type: number, exclusiveMinimum: 0}
-      cna_seconds_per_grain: {type: number, exclusiveMinimum: 0}
-      memory_mb:
-        type: object
-        additionalProperties: false
-        required: [base, per_grain_kb]
-        properties:
-          base: {type: number, minimum: 0}
-          per_grain_kb: {type: number, minimum: 0}
-      runtime_safety: {type: number, minimum: 1}
+      model: {type: string}
+      time_margin: {type: number, minimum: 1}
+      memory_margin: {type: number, minimum: 1}
+      job_overhead_s: {type: number, minimum: 0}
+      job_overhead_mb: {type: number, minimum: 0}
