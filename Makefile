@@ -8,14 +8,21 @@
 #   make paper      the paper, paper/paper.pdf: the workflow for what it needs (PROFILE=default|smoke|paper),
 #                   then latexmk (paper/README.md)
 #   make verify     rehash every intermediate against results/MANIFEST.sha256
+#   make spot-check regenerate a seeded sample of a finished run and recompute its tables, against its
+#                   manifest (RUN=results N=10 SEED=1 ITEMS="stem ..."; docs/cluster.md)
+#   make cost-model the bench's cost section only: refit workflow/config/cost_model.yaml
+#   make check-limits  the SLURM limits against a finished run's records (RUN=results)
 #   make clean      remove build/ (results/ stays: remove it by hand to start from nothing)
 SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= 2
 PROFILE ?= default
+RUN ?= results
+N ?= 10
+SEED ?= 1
 GRANPACK := $(BUILD)/bin/granpack
 
-.PHONY: deps build test test-long bench figures paper verify clean
+.PHONY: deps build test test-long bench figures paper verify spot-check cost-model check-limits clean
 
 deps:
 	@environment/install.sh --check 2>/dev/null || environment/install.sh
@@ -42,6 +49,16 @@ paper: build
 
 verify:
 	workflow/scripts/verify.sh
+
+spot-check: build
+	/usr/bin/python3 workflow/scripts/spot_check.py --run $(RUN) --n $(N) --seed $(SEED) --jobs $(JOBS) \
+	  $(foreach i,$(ITEMS),--item $(i))
+
+cost-model: build
+	tests/bench/run.sh $(GRANPACK) cost
+
+check-limits:
+	/usr/bin/python3 workflow/scripts/check_limits.py $(RUN)
 
 clean:
 	rm -rf $(BUILD)

@@ -43,6 +43,7 @@ for c in $annealed; do
   row jt_annealed "$N" "$c" 0.85 "$GRANPACK" generate jt --n "$N" --seed 1 --contraction "$c" \
     --initial-fraction 0.85 --out "$TMP/jta.h5" --json
 done
+row poisson 10000 - - "$GRANPACK" generate poisson --n 10000 --seed 1 --out "$TMP/poisson.h5" --json
 row poisson 100000 - - "$GRANPACK" generate poisson --n 100000 --seed 1 --out "$TMP/poisson.h5" --json
 cutoffs=1.05,1.1,1.15,1.2,1.255,1.3,1.35,1.4   # the config's cna.sweep
 for p in "ls_${N}_0.05" "ls_${big}_500" "jt_${N}_0.001" "jt_${big}_0.01" poisson; do
