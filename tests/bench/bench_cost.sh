@@ -28,7 +28,7 @@ printf 'kind\tn\tparam\tphi\twall_s\tcpu_s\tmax_rss_kb\tload_average\n'
 if [ "${COST_QUICK:-0}" = 1 ]; then
   ls_rates="500 0.05" lsa_fractions="0.1 0.3" jt_contractions="0.01 0.001" annealed="" big=2000
 else
-  ls_rates="500 0.5 0.05 0.01 0.0032 0.001" lsa_fractions="0.1 0.3 0.45 0.55"
+  ls_rates="500 0.5 0.05 0.01 0.0032 0.001 0.0003" lsa_fractions="0.1 0.3 0.45 0.55"
   jt_contractions="0.01 0.001 0.0001 0.00001 0.000001" annealed="0.00001 0.000005 0.0000025" big=10000
 fi
 for g in $ls_rates; do gen_ls "$N" "$g"; done

@@ -36,6 +36,10 @@ echo "slurm_local: single-node SLURM up in $(( $(date +%s) - start )) s ($(sinfo
 
 git clone -q "$SRC" "$WORK/repo" || die "git clone $SRC failed"
 cd "$WORK/repo"
+# The image recipe names its files relative to the clone's root, wherever the clone is.
+awk '/^%files/ {f = 1; next} /^%/ {f = 0} f && NF {print $1}' workflow/envs/granpack.def | while read -r p; do
+  [ "${p#/}" = "$p" ] && [ -f "$p" ] || { echo "granpack.def: $p is not a file of the clone"; exit 1; }
+done || die "workflow/envs/granpack.def names a file outside the clone"
 # ccache, where the caller has one, shares objects with other builds (paths relative to the clone).
 if [ -n "${CCACHE_DIR:-}" ] && command -v ccache >/dev/null; then
   export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_BASEDIR=$WORK/repo
@@ -56,6 +60,14 @@ victim_job=$(awk 'NR == 1 {print $1}' "$GRANPACK_TEST_DELAY_MARK")
 sleep 2
 scancel "$victim_job" || die "scancel $victim_job failed"
 echo "slurm_local: scancel of SLURM job $victim_job (making $victim) $(( $(date +%s) - run_start )) s into the run"
+# A job SLURM can never run (more CPUs or memory than the node has) would leave the run waiting forever:
+# fail on it, and on a run longer than SLURM_TEST_TIMEOUT seconds.
+while kill -0 $SMK_PID 2>/dev/null; do
+  stuck=$(squeue -h -t PD -o '%i %j %r' | awk '$3 ~ /PartitionConfig|PartitionNodeLimit|Resources_unavailable|ReqNodeNotAvail/')
+  [ -z "$stuck" ] || die "a job SLURM cannot run on this node: $stuck ($(scontrol show job "${stuck%% *}" | grep -o 'TRES=[^ ]*'))"
+  [ $(( $(date +%s) - run_start )) -lt "${SLURM_TEST_TIMEOUT:-3600}" ] || die "the run took over ${SLURM_TEST_TIMEOUT:-3600} s"
+  sleep 5
+done
 wait $SMK_PID
 status=$?
 SMK_PID=

@@ -65,17 +65,20 @@ def main():
                                      mem_ratio=req_mb / (int(rss) / 1024 + a.overhead_mb)))
     if not kinds:
         sys.exit(f"granpack check_limits: no rusage records under {base}")
-    print("kind\tjobs\tcpu_measured_s\tcpu_predicted_s\tpredicted/measured\ttime_ratio_min\ttime_ratio_max"
-          "\tmem_ratio_min\tmem_ratio_max\tverdict")
+    # Per job, predicted/measured only where GNU time's 0.01 s resolution is under 2% of the measurement.
+    print("kind\tjobs\tcpu_measured_s\tcpu_predicted_s\tpredicted/measured\tper_job_min\tper_job_max"
+          "\ttime_ratio_min\ttime_ratio_max\tmem_ratio_min\tmem_ratio_max\tverdict")
     failed = []
     for label in sorted(kinds):
         js = kinds[label]
         meas, pred = sum(j["cpu"] for j in js), sum(j["pred"] for j in js)
         t = [j["time_ratio"] for j in js]
         m = [j["mem_ratio"] for j in js]
+        per = [j["pred"] / j["cpu"] for j in js if j["cpu"] >= 0.5] or [float("nan")]
         ok = 1 <= min(t) and max(t) <= 10 and 1 <= min(m) and max(m) <= 10
         failed += [] if ok else [label]
         print(f"{label}\t{len(js)}\t{meas:.1f}\t{pred:.1f}\t{pred / meas if meas > 0 else float('nan'):.2f}"
+              f"\t{min(per):.2f}\t{max(per):.2f}"
               f"\t{min(t):.2f}\t{max(t):.2f}\t{min(m):.2f}\t{max(m):.2f}\t{'ok' if ok else 'FAIL'}")
     if failed:
         print(f"check_limits: requested/used outside [1, 10] for: {', '.join(failed)}", file=sys.stderr)
