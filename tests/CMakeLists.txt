@@ -25,3 +25,8 @@ foreach(script ${GRANPACK_CLI_SLOW_TESTS})
   add_test(NAME cli-slow/${name} COMMAND bash ${script} $<TARGET_FILE:granpack> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli-slow/${name} PROPERTIES LABELS slow)
 endforeach()
+
+# The SLURM profile against a private single-node SLURM on this machine (needs root; installs
+# environment/cluster-packages.txt; a clean clone, the smoke profile and a killed job: docs/cluster.md).
+add_test(NAME cluster/slurm_local COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_local.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster/slurm_local PROPERTIES LABELS slow)
