@@ -6,7 +6,7 @@
 #    make verify passes; spot-check with that packing in its sample fails and names it;
 #  - a run made by other code (a commit that changes src/) is refused, naming the commit.
 source "$(dirname "$0")/../lib.bash"
-[ -d "$SRC/.git" ] || { echo "spot_check: $SRC is not a git clone" >&2; exit 1; }
+git -C "$SRC" rev-parse --git-dir > /dev/null 2>&1 || { echo "spot_check: $SRC is not a git repository" >&2; exit 1; }
 git clone -q "$SRC" repo || { echo "clone failed" >&2; exit 1; }
 cd repo
 git config user.email test@granpack.invalid && git config user.name test
