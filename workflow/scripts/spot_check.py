@@ -132,12 +132,11 @@ def cpu_by_item(run, items):
             except (IndexError, ValueError):
                 continue
             total += s
-            rel = os.path.relpath(p, base)[:-4]
-            rel = re.sub(r"\.(voronoi|voropp)$", "", rel)
-            parts = rel.split("/")
-            for key in (rel, "/".join(parts[1:]), f"stability/{'/'.join(parts[1:])}"):
-                if key in items and not (parts[0] == "stability" and key == "/".join(parts[1:])
-                                         and not key.startswith("fcc/")):
+            # generate: <stem>; stability LS/JT: stability/<stem> (the item's own name); analyses:
+            # voronoi/<stem>, cna/<stem>; FCC: stability/fcc/<stem>.voronoi|.voropp (item fcc/<stem>).
+            rel = re.sub(r"\.(voronoi|voropp)$", "", os.path.relpath(p, base)[:-4])
+            for key in (rel, rel.split("/", 1)[-1]):
+                if key in items:
                     cost[key] += s
                     break
     return cost, total
