@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """make spot-check: audit a finished run without redoing it. Every packing is byte-reproducible from its
 identity, so a seeded sample of the run's manifest (every job kind at least once: the cheapest identity of
-each kind, the rest drawn at random; or named items) is regenerated with its analyses from nothing in a
+each kind, the rest drawn at random among the cheap; or named items) is regenerated with its analyses from nothing in a
 scratch folder and hashed against the manifest; then the run's tables are recomputed from the run's own
 analyses and hashed the same way. One line per item, then a verdict; exit 1 on any mismatch (named), 2 when
 the run cannot be judged (made by other code, or no manifest).
@@ -152,7 +152,10 @@ def sample(files, kinds, cost, n, seed, named):
     for item in sorted(files):
         by_kind[kinds[item]].append(item)
     chosen = [min(v, key=lambda i: (cost.get(i, 0.0), i)) for _, v in sorted(by_kind.items())]
-    rest = [i for i in sorted(files) if i not in chosen]
+    # The random rest only among items no costlier than the dearest pick so far (or 60 s), so that the
+    # default size stays minutes whatever the profile (a paper LS packing at G = 1e-5 takes hours).
+    budget = max([60.0] + [cost.get(i, 0.0) for i in chosen])
+    rest = [i for i in sorted(files) if i not in chosen and cost.get(i, 0.0) <= budget]
     chosen += random.Random(seed).sample(rest, max(0, min(n - len(chosen), len(rest))))
     return chosen
 
