@@ -80,6 +80,8 @@ grep -q "Trying to restart job" "$WORK/snakemake.log" || die "snakemake did not 
 submitted=$(grep -c "^Submitted .*cluster jobid" "$WORK/snakemake.log")
 groups=$(grep -c "^Submitted group job" "$WORK/snakemake.log")
 [ "$groups" -gt 0 ] || die "no group job was submitted (the analyses ran one job each)"
+local_granpack=$(grep -E "^localrule (generate|voronoi|cna|stability|fcc_voro|import|volumes_text)" "$WORK/snakemake.log")
+[ -z "$local_granpack" ] || die "granpack jobs ran on the submitting node: $(sort -u <<< "$local_granpack" | head -3)"
 cmp results/MANIFEST.sha256 workflow/reference/MANIFEST.smoke.sha256 \
   || { /usr/bin/python3 workflow/scripts/compare_manifest.py workflow/reference/MANIFEST.smoke.sha256 \
          results/MANIFEST.sha256 >&2; die "the manifest differs from the smoke reference"; }
