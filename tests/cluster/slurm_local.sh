@@ -77,8 +77,8 @@ grep -q finished "$GRANPACK_TEST_DELAY_MARK" && die "the delayed job finished be
 grep -q "Trying to restart job" "$WORK/snakemake.log" || die "snakemake did not restart the killed job"
 [ -s "$victim" ] && workflow/scripts/sums.sh check results/sha256/packings/ls/n250/g0.01/r1.sha256 \
   || die "the killed job's packing was not remade"
-submitted=$(grep -c "^Submitted .*cluster jobid" "$WORK/snakemake.log")
-groups=$(grep -c "^Submitted group job" "$WORK/snakemake.log")
+submitted=$(grep -c "^Submitted .*with external jobid" "$WORK/snakemake.log")
+groups=$(grep -c "^Submitted group job .*with external jobid" "$WORK/snakemake.log")
 [ "$groups" -gt 0 ] || die "no group job was submitted (the analyses ran one job each)"
 local_granpack=$(grep -E "^localrule (generate|voronoi|cna|stability|fcc_voro|import|volumes_text)" "$WORK/snakemake.log")
 [ -z "$local_granpack" ] || die "granpack jobs ran on the submitting node: $(sort -u <<< "$local_granpack" | head -3)"

@@ -115,6 +115,20 @@ def items_of(manifest):
     return files, kinds
 
 
+def sidecar_index(run, root):
+    """{file: the sidecar that seals it} over the run's sidecars: the sidecar is always a declared output of
+    the job that made the file (some files, like FCC Voronoi volumes, are not), so it is what to ask for."""
+    index = {}
+    for d, _, names in os.walk(os.path.join(run, "sha256")):
+        for n in names:
+            if n.endswith(".sha256"):
+                p = os.path.join(d, n)
+                with open(p, encoding="utf-8") as f:
+                    for line in f:
+                        index[line.rstrip("\n").partition("  ")[2]] = os.path.relpath(p, root)
+    return index
+
+
 def cpu_by_item(run, items):
     """CPU seconds (user + sys) the run recorded per item (results/timing/rusage/), and the run's total."""
     cost, total = defaultdict(float), 0.0
@@ -230,7 +244,8 @@ def main():
     try:
         regen = os.path.join(scratch, "regenerate")
         copy_code(regen)
-        targets = [f for i in chosen for f in files[i]]
+        index = sidecar_index(run, root)
+        targets = sorted({index.get(f, f) for i in chosen for f in files[i]})
         rc = snakemake(regen, profile, a.jobs, targets, os.path.join(scratch, "regenerate.log"))
         for i in chosen:
             wrong = [f for f in files[i] if not os.path.isfile(os.path.join(regen, f))
@@ -247,12 +262,10 @@ def main():
         redo = os.path.join(scratch, "tables")
         oldest = min(os.path.getmtime(os.path.join(root, f)) for f in manifest) - 1000
         copy_code(redo, old=oldest)
-        sidecars = {f"sha256/tables/{os.path.basename(t)[:-4]}.sha256" for t in tables if t.startswith("results/tables/")}
-        sidecars |= {f"sha256/figures/{os.path.basename(t)[:-4]}.sha256" for t in tables if t.startswith("figures/")}
-        sidecars |= {"sha256/paper/numbers.sha256"}
+        made = {index.get(t, t) for t in tables}
         link_tree(run, os.path.join(redo, "results"),
-                  {os.path.relpath(t, "results") for t in tables if t.startswith("results/")} | sidecars)
-        rc = snakemake(redo, profile, a.jobs, tables, os.path.join(scratch, "tables.log"),
+                  {os.path.relpath(t, "results") for t in set(tables) | made if t.startswith("results/")})
+        rc = snakemake(redo, profile, a.jobs, sorted(made), os.path.join(scratch, "tables.log"),
                        ["--allowed-rules", "aggregate_static", "aggregate_global", "aggregate_volumes",
                         "aggregate_stability", "precision", "paper_numbers"])
         for t in tables:

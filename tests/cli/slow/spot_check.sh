@@ -15,18 +15,27 @@ expect_ok "the smoke run" snakemake --profile workflow/profiles/local --cores 2 
 grep -qx "profile	smoke" results/RUN.tsv || fail "results/RUN.tsv does not record the profile"
 grep -qx "commit	$(git rev-parse HEAD)" results/RUN.tsv || fail "results/RUN.tsv does not record HEAD"
 
+start=$(date +%s)
 /usr/bin/python3 workflow/scripts/spot_check.py --n 12 --seed 3 > pass.txt 2>&1 \
-  || fail "spot-check fails on an untouched run: $(tail -n 5 pass.txt)"
+  || fail "spot-check fails on an untouched run: $(grep -v '^ok' pass.txt | head -n 20)"
+echo "spot-check of the smoke run: $(( $(date +%s) - start )) s wall"
 grep -q "^spot-check: PASS" pass.txt || fail "no PASS verdict: $(tail -n 2 pass.txt)"
 for kind in ls lsa jt poisson exp fcc "stability ls" "stability jt"; do
-  grep -q "^ok  *$kind  " pass.txt || fail "job kind '$kind' not sampled: $(cat pass.txt)"
+  grep -q "^ok  *$kind  " pass.txt || fail "job kind '$kind' not sampled"
 done
 grep -q "^ok  *table  *results/tables/points.tsv" pass.txt || fail "points.tsv not recomputed"
 echo "ok: spot-check passes: $(tail -n 1 pass.txt)"
 
-# Plant: one packing's bytes changed (the JSON's last digit), its sidecar and the manifest rewritten.
+# Plant: one packing's bytes changed (the last digit of its packing fraction, still valid JSON), its sidecar
+# and the manifest rewritten to match.
 victim=results/packings/ls/n250/g0.05/r2
-sed -i 's/\([0-9]\)\([^0-9]*\)$/\1\1\2/' "$victim.json"
+/usr/bin/python3 - "$victim.json" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+m = re.search(r'"packing_fraction": [0-9.]*([0-9])', text)
+open(sys.argv[1], "w").write(text[:m.start(1)] + str((int(m.group(1)) + 1) % 10) + text[m.end(1):])
+PY
+/usr/bin/python3 -m json.tool "$victim.json" > /dev/null || fail "the planted JSON is not valid"
 sidecar=results/sha256/packings/ls/n250/g0.05/r2.sha256
 new=$(sha256sum "$victim.json" | cut -d' ' -f1)
 sed -i "s|^[0-9a-f]*  $victim.json\$|$new  $victim.json|" "$sidecar" results/MANIFEST.sha256
