@@ -1,5 +1,5 @@
-"""A profile's estimated CPU time, job kind by job kind (the cost model of workflow/config/config.yaml,
-fitted to the benchmarks): the arithmetic behind README's "Sizing" and the SLURM time limits. A timing
+"""A profile's estimated CPU time, job kind by job kind (the cost model, workflow/config/cost_model.yaml,
+fitted by make bench): the arithmetic behind README's "Sizing" and docs/cluster.md, and the SLURM limits. A timing
 estimate: results/timing/, outside the manifest. Run by the cost_estimate rule."""
 import os
 import sys
