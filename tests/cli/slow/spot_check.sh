@@ -6,6 +6,7 @@
 #    make verify passes; spot-check with that packing in its sample fails and names it;
 #  - a run made by other code (a commit that changes src/) is refused, naming the commit.
 source "$(dirname "$0")/../lib.bash"
+export TMPDIR=$WORK   # spot-check keeps its scratch folder after a mismatch: inside this test's folder
 git -C "$SRC" rev-parse --git-dir > /dev/null 2>&1 || { echo "spot_check: $SRC is not a git repository" >&2; exit 1; }
 git clone -q "$SRC" repo || { echo "clone failed" >&2; exit 1; }
 cd repo
