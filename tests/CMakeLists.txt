@@ -32,3 +32,8 @@ add_test(NAME docs/check_docs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DI
 add_test(NAME docs/check_docs_finds COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_check_docs.py
          $<TARGET_FILE:granpack>)
 set_tests_properties(docs/check_docs docs/check_docs_finds PROPERTIES LABELS fast)
+
+# The SLURM profile against a private single-node SLURM on this machine (needs root; installs
+# environment/cluster-packages.txt; a clean clone, the smoke profile and a killed job: docs/cluster.md).
+add_test(NAME cluster/slurm_local COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_local.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster/slurm_local PROPERTIES LABELS slow)
