@@ -6,9 +6,9 @@
 #   rate       N = 10^4, one seed, over RATES: final phi and crystalline fraction against C
 #   size       N = 10^3, 3 10^3, 10^4 (SIZES) at TARGET_C: cost against N
 # seconds: CPU time (user + sys) of the whole command; per_sphere_sweep_ns: seconds / (n * iterations);
-# vs_fb, vs_jt: seconds over the peer's recorded CPU time for phi 0.646 at N = 10^4 on these machines,
-# packing-generation (VasiliBaranov) with one thread: 147 s force-biased, 195 s original Jodrey-Tory (the
-# target is at most 1/3 of the first); reached: 1 if phi >= 0.646; load: 1-minute load average (2 cores).
+# reached: 1 if phi >= 0.646; load: 1-minute load average (2 cores). No peer runs here (packing-generation's
+# force-biased and Jodrey-Tory runs would need its own build and configuration files), so the tables say
+# "not measured" rather than repeat a figure recorded on another day.
 # results/timing/bench/machine.tsv holds the calibration loop for comparing machines.
 set -euo pipefail
 : "${GRANPACK:?}"
@@ -16,8 +16,6 @@ TARGET_C=${TARGET_C:-5e-6}
 TARGET_SEEDS=${TARGET_SEEDS:-3}
 RATES=${RATES:-"1e-2 1e-3 1e-4 1e-5 5e-6 2e-6"}
 SIZES=${SIZES:-"1000 3000 10000"}
-PEER_FB=147
-PEER_JT=195
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 
@@ -31,16 +29,16 @@ run() {  # run CASE N C SEED
   read -r wall user sys kib < "$TMP/time"
   awk -v name="$name" -v n="$n" -v c="$c" -v seed="$seed" -v wall="$wall" -v user="$user" -v sys="$sys" \
     -v kib="$kib" -v load="$load" -v phi="$(field packing_fraction)" -v it="$(field iterations)" \
-    -v cf="$(field crystalline_fraction)" -v builds="$(field list_builds)" -v fb="$PEER_FB" -v jt="$PEER_JT" \
+    -v cf="$(field crystalline_fraction)" -v builds="$(field list_builds)" \
     'BEGIN {
        s = user + sys
-       printf "%s\t%d\t%s\t%d\t%.2f\t%.6f\t%.4f\t%d\t%d\t%.1f\t%.3f\t%.3f\t%d\t%.1f\t%s\t%s\n", name, n, c, seed,
-         s, phi, cf, it, builds, 1e9 * s / (n * it), s / fb, s / jt, (phi >= 0.646), kib / 1024, wall, load
+       printf "%s\t%d\t%s\t%d\t%.2f\t%.6f\t%.4f\t%d\t%d\t%.1f\t%d\t%.1f\t%s\t%s\n", name, n, c, seed,
+         s, phi, cf, it, builds, 1e9 * s / (n * it), (phi >= 0.646), kib / 1024, wall, load
      }'
 }
 
 printf 'case\tn\tcontraction\tseed\tseconds\tpacking_fraction\tcrystalline_fraction\titerations\tlist_builds'
-printf '\tper_sphere_sweep_ns\tvs_fb\tvs_jt\treached\tpeak_mib\twall_seconds\tload\n'
+printf '\tper_sphere_sweep_ns\treached\tpeak_mib\twall_seconds\tload\n'
 for seed in $(seq "$TARGET_SEEDS"); do run target 10000 "$TARGET_C" "$seed"; done
 for c in $RATES; do run rate 10000 "$c" 1; done
 for n in $SIZES; do run size "$n" "$TARGET_C" 1; done

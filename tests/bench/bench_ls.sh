@@ -5,16 +5,22 @@
 #  - scaling: collisions per grain needed to jam against G (a fit over the rate rows; flat in N);
 #  - calendar: the event calendars (binary heap, tournament tree, calendar queue) on the same run (identical
 #    event order, so only the time differs);
-#  - target: CPU time to jam N = 1e4 at G = 0.0232 against the reference code's 43 s on this machine type
-#    (issue 3: target ratio <= 0.5, reaching phi 0.629 +- 0.004), and collisions/s against its 2.0-2.6e5;
+#  - target: CPU time to jam N = 1e4 at G = 0.0232 (reaching phi 0.629 +- 0.004), and the same jam by the
+#    reference code in the same run when REFERENCE_LS names its binary (row "reference"; the target row then
+#    carries speedup = reference CPU s / ours); without it both say not_measured (never a remembered figure);
 #  - calibration: the machine-speed loop and the memory latency (bench_util_calibrate), so that runs on other
 #    (or loaded) machines can be compared; rates at N = 1e5 follow the latency more than the loop.
-# Env: BENCH_BIN (build/bench), ROOT. LS_BENCH_QUICK=1 skips the N = 1e5 runs.
+# Env: BENCH_BIN (build/bench), ROOT. LS_BENCH_QUICK=1 skips the N = 1e5 runs. REFERENCE_LS: the 3D
+# monodisperse Skoge/Donev/Stillinger/Torquato (2006) program `spheres`, built outside the repository from its
+# public source by its own instructions; it is run as `spheres input` in a scratch directory, the input file in
+# its "name = value" order (eventspercycle 20, N, initialpf 0, maxpf 0.74, temp 0.2 (its example; velocities
+# are rescaled to <v^2> = 1 after the first cycle anyway), growthrate, maxpressure 1e12, new, write.dat,
+# stats.dat), its CPU time by /usr/bin/time and its collisions from the last "# collisions = " it prints.
 set -euo pipefail
 BENCH_BIN=${BENCH_BIN:-$(dirname "$0")/../../build/bench}
 RUN="$BENCH_BIN/bench_generate_ls_run"
-REFERENCE_CPU_SECONDS=43        # Skoge/Donev code, N = 1e4, G = 0.0232, these machines (issue 3)
-REFERENCE_RATE=230000           # its collisions per CPU second, 2.0-2.6e5 (issue 3), mid value
+TARGET_N=10000
+TARGET_G=0.0232
 
 printf 'section\tn\tgrowth_rate\tgamma\tcalendar\tstop_reason\tpacking_fraction\tcollisions\tevents\tcpu_seconds\tcollisions_per_second\tevents_per_second\tpeak_rss_kb\tcollisions_per_particle\tlist_rebuilds\tload_average\n'
 row() {  # section n g calendar-flag
@@ -46,11 +52,30 @@ row calendar 10000 0.0232 --heap
 row calendar 10000 0.0232 --tournament
 row calendar 10000 0.0232
 
-# The target row, from a fresh run of the reference case.
+# The target row, from a fresh run of the reference case, and the reference code on the same jam.
 load=$(cut -d' ' -f1 /proc/loadavg)
-IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$("$RUN" 10000 0.0232 1)"
-awk -v phi="$phi" -v cpu="$cpu" -v cps="$cps" -v ref="$REFERENCE_CPU_SECONDS" -v refr="$REFERENCE_RATE" -v load="$load" \
-  'BEGIN { printf "target\t10000\t0.0232\t0.0464\tcalendar_queue\tcpu_ratio_to_reference=%.3f\t%s\t\t\t%s\t%s\t\t\trate_ratio_to_reference=%.2f\t\t%s\n", cpu / ref, phi, cpu, cps, cps / refr, load }'
+IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$("$RUN" "$TARGET_N" "$TARGET_G" 1)"
+ref_cpu=not_measured ref_coll="" ref_rate="" ref_load=""
+if [ -n "${REFERENCE_LS:-}" ]; then
+  [ -x "$REFERENCE_LS" ] || { echo "granpack bench: REFERENCE_LS='$REFERENCE_LS' is not an executable" >&2; exit 1; }
+  ref_dir=$(mktemp -d)
+  printf '%s\n' "int eventspercycle = 20;" "int N = $TARGET_N;" "double initialpf = 0;" "double maxpf = 0.74;" \
+    "double temp = 0.2;" "double growthrate = $TARGET_G;" "double maxpressure = 1e12;" "char* readfile = new" \
+    "char* writefile = write.dat" "char* datafile = stats.dat" > "$ref_dir/input"
+  ref_load=$(cut -d' ' -f1 /proc/loadavg)
+  (cd "$ref_dir" && /usr/bin/time -f '%U %S' -o time.txt "$REFERENCE_LS" input > stdout.txt)
+  ref_cpu=$(awk '{printf "%.2f", $1 + $2}' "$ref_dir/time.txt")
+  ref_coll=$(grep -o '# collisions = [0-9]*' "$ref_dir/stdout.txt" | tail -1 | grep -o '[0-9]*$' || true)
+  [ -n "$ref_coll" ] && ref_rate=$(awk -v c="$ref_coll" -v s="$ref_cpu" 'BEGIN {printf "%.4g", c / s}')
+  rm -rf "$ref_dir"
+fi
+speedup=not_measured
+[ "$ref_cpu" != not_measured ] && speedup=$(awk -v r="$ref_cpu" -v c="$cpu" 'BEGIN {printf "%.3f", r / c}')
+awk -v phi="$phi" -v coll="$coll" -v cpu="$cpu" -v cps="$cps" -v sp="$speedup" -v load="$load" -v n="$TARGET_N" -v g="$TARGET_G" \
+  'BEGIN { printf "target\t%s\t%s\t%g\tcalendar_queue\tspeedup_vs_reference=%s\t%s\t%s\t\t%s\t%s\t\t\t\t\t%s\n", n, g, 2 * g, sp, phi, coll, cpu, cps, load }'
+printf 'reference\t%s\t%s\t%s\tskoge_donev_2006\t%s\t\t%s\t\t%s\t%s\t\t\t\t\t%s\n' "$TARGET_N" "$TARGET_G" \
+  "$(awk -v g="$TARGET_G" 'BEGIN {print 2 * g}')" "$([ "$ref_cpu" = not_measured ] && echo not_measured || echo measured)" \
+  "$ref_coll" "$([ "$ref_cpu" = not_measured ] && echo "" || echo "$ref_cpu")" "$ref_rate" "$ref_load"
 calib=$("$BENCH_BIN/bench_util_calibrate")
 load=$(cut -d' ' -f1 /proc/loadavg)
 printf 'calibration\t\t\t\t\titerations_per_second\t\t\t\t\t%s\t\t\t\t\t%s\n' "$(awk '$1 == "calibration_loop" {print $2}' <<< "$calib")" "$load"

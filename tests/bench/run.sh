@@ -1,7 +1,10 @@
 #!/bin/bash
 # make bench: runs every tests/bench/bench_*.sh section with the granpack binary, each writing its own
-# machine-readable TSV into results/timing/bench/<section>.tsv, and prints a short table. Timings live in
-# results/timing/, outside the checksummed manifest. Usage: tests/bench/run.sh build/bin/granpack [SECTION...]
+# machine-readable TSV into results/timing/bench/<section>.tsv, and prints a short table; then the current
+# tables, one per engine with its peer measured in the same run: results/timing/bench/summary.tsv and
+# docs/performance-tables.md (tests/bench/tables.py). Timings live in results/timing/, outside the checksummed
+# manifest. Env: REFERENCE_LS (bench_ls.sh) and each section's own size and repeat settings.
+# Usage: tests/bench/run.sh build/bin/granpack [SECTION...]
 set -euo pipefail
 GRANPACK=$(realpath "$1"); shift
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -23,8 +26,19 @@ sections=("$@")
 if [ ${#sections[@]} -eq 0 ]; then
   for f in "$ROOT"/tests/bench/bench_*.sh; do sections+=("$(basename "$f" .sh | sed 's/^bench_//')"); done
 fi
+# sections.tsv: when and at which commit each section's TSV was last written (a section not re-run keeps its row)
+[ -f "$OUT/sections.tsv" ] || printf 'section\tcommit\tdate\tload_start\tload_end\n' > "$OUT/sections.tsv"
 for s in "${sections[@]}"; do
   echo; echo "== $s"
-  bash "$ROOT/tests/bench/bench_$s.sh" > "$OUT/$s.tsv"
+  load_start=$(cut -d' ' -f1 /proc/loadavg)
+  bash "$ROOT/tests/bench/bench_$s.sh" > "$OUT/$s.tsv.tmp"
+  mv "$OUT/$s.tsv.tmp" "$OUT/$s.tsv"
   column -t -s $'\t' "$OUT/$s.tsv"
+  { awk -F'\t' -v s="$s" '$1 != s' "$OUT/sections.tsv"
+    printf '%s\t%s\t%s\t%s\t%s\n' "$s" "$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)" \
+      "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$load_start" "$(cut -d' ' -f1 /proc/loadavg)"; } > "$OUT/sections.tsv.tmp"
+  mv "$OUT/sections.tsv.tmp" "$OUT/sections.tsv"
 done
+# The current tables: results/timing/bench/summary.tsv and docs/performance-tables.md
+/usr/bin/python3 "$ROOT/tests/bench/tables.py" "$OUT" "$ROOT/docs/performance-tables.md"
+echo; echo "tables: $OUT/summary.tsv, $ROOT/docs/performance-tables.md"
