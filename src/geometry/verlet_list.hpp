@@ -44,6 +44,9 @@ class VerletList {
   static std::uint32_t partner(std::uint32_t entry) { return entry >> kImageBits; }
   // x[j] - x[i] + image_shift(entry) is the separation of the pair through its image.
   const Vec3& image_shift(std::uint32_t entry) const { return shift_[entry & kImageMask]; }
+  // The same rows as arrays: size() + 1 row starts, and pair_count() entries.
+  const std::uint32_t* row_starts() const { return rows_.data(); }
+  const std::uint32_t* entries() const { return entries_.data(); }
 
  private:
   static constexpr int kImageBits = 5;  // 27 images

@@ -2,6 +2,7 @@
 // symmetrically (the pair's midpoint, and so the centre of mass, stays), through the periodic boundary too;
 // it measures the configuration it started from, and moves nothing when nothing overlaps.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "generate/jt/overlap_removal.hpp"
 #include "geometry/box.hpp"
@@ -67,4 +68,37 @@ TEST_CASE("test_generate_jt_sweep conserves the centre of mass and leaves a sepa
   CHECK(t.pushed == 0);
   CHECK(grid == copy);
   CHECK(t.min_distance == 1.0);  // nearest neighbours are exactly one grid step apart
+}
+
+TEST_CASE("test_generate_jt_sweep near list gives the bits of full sweeps", "[generate]") {
+  // A jammed-density start (nominal fraction 0.74) contracted sweep by sweep as JT does: one OverlapRemoval
+  // (which measures only its near list between full sweeps) against a fresh one per sweep (always the whole
+  // Verlet list, the unfiltered sweep). Same pushes, same order: the positions must agree to the bit.
+  Rng rng(33);
+  const std::size_t n = 500;
+  const double L = std::cbrt(double(n) * (M_PI / 6.0) / 0.74);
+  Points a(n);
+  for (auto& p : a) p = Vec3(rng.uniform() * L, rng.uniform() * L, rng.uniform() * L);
+  Points b = a;
+  VerletList list(L, 0.5);
+  list.build(a, 1.0);
+  OverlapRemoval kept;
+  double d = 1.0;
+  std::size_t rebuilds = 0;
+  for (int sweep = 0; sweep < 1500; ++sweep) {
+    if (!list.covers(a, d)) {
+      for (auto& p : a) p = wrap(p, L);
+      b = a;  // equal to the bit (checked below), so one list serves both
+      list.build(a, d);
+      ++rebuilds;
+    }
+    const SweepResult s = kept.sweep(list, d, a);
+    const SweepResult t = OverlapRemoval().sweep(list, d, b);
+    REQUIRE(s.pushed == t.pushed);
+    if (s.pushed > 0) REQUIRE(s.min_distance == t.min_distance);
+    REQUIRE(a == b);
+    if (sweep >= 300) d *= 1 - 1e-4;  // relax first: the large first moves outrun any near list
+  }
+  CHECK(kept.near_sweeps() > 100);  // the near list was used (else the test shows nothing)
+  CHECK(rebuilds >= 1);             // and survived a rebuild of the Verlet list
 }

@@ -12,6 +12,12 @@
 // pairs one after another from the current positions, Gauss-Seidel: slightly denser final packings at slow
 // contraction, 0.6458 vs 0.6450 at N = 2000, C = 1e-5, four seeds each, and twice as fast, because no push
 // waits for the one before it.)
+//
+// Most listed pairs are far from touching (the Verlet list reaches d_out + 0.5), so a sweep that measures every
+// pair collects those closer than d_out + kNearSkin into a near list, in the list's order, and the next sweeps
+// measure only those until some point has moved more than about half of kNearSkin. The near list is a
+// subsequence of the list that holds every pair closer than the diameter, so each sphere's pushes are summed
+// in the same order as over the whole list: the same bits, fewer pairs.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -25,9 +31,15 @@ namespace granpack {
 // leaves half the pushed pairs a hair inside it, to be pushed by nothing again at every later sweep.
 constexpr double kPushMargin = 1e-12;
 
+// Extra reach of the near list beyond the diameter, in initial outer diameters: the fastest of 0.1, 0.25, 0.4
+// at N = 2000 (a wider list measures more pairs, a narrower one is collected more often).
+constexpr double kNearSkin = 0.25;
+
 struct SweepResult {
   std::size_t pushed = 0;   // pairs closer than the diameter
-  double min_distance = 0;  // smallest distance among the listed pairs before the sweep; +inf if none
+  // Smallest distance among the pairs measured, before the sweep: the smallest of all pairs when pushed > 0
+  // (that pair is closer than the diameter, so it is measured); otherwise at least the diameter, or +inf.
+  double min_distance = 0;
 };
 
 class OverlapRemoval {
@@ -37,8 +49,19 @@ class OverlapRemoval {
   // closer than `diameter`, nothing moves.
   SweepResult sweep(const VerletList& list, double diameter, Points& x);
 
+  std::size_t near_sweeps() const { return near_sweeps_; }  // sweeps that measured only the near list
+
  private:
   Points moves_;  // per-sphere sums of the pushes
+  // The near list (rows and entries like the Verlet list's), the points when it was collected, its reach,
+  // the build of the Verlet list it came from, and the largest squared move of a point since then.
+  std::vector<std::uint32_t> near_rows_, near_entries_;
+  Points near_reference_;
+  double near_cutoff_ = 0;
+  std::size_t near_list_build_ = std::size_t(-1);
+  double near_moved2_ = 0;
+  std::size_t near_sweeps_ = 0;
+  int near_served_ = 0, near_backoff_ = 0, near_wait_ = 0;  // sweeps the current list served; collection backoff
   // One row's overlapping pairs: separation, squared distance, partner (scratch, kept to reuse its memory).
   Points separation_;
   std::vector<double> distance2_;
