@@ -27,7 +27,12 @@ if [ ${#sections[@]} -eq 0 ]; then
   for f in "$ROOT"/tests/bench/bench_*.sh; do sections+=("$(basename "$f" .sh | sed 's/^bench_//')"); done
 fi
 # sections.tsv: when and at which commit each section's TSV was last written (a section not re-run keeps its row)
-[ -f "$OUT/sections.tsv" ] || printf 'section\tcommit\tdate\tload_start\tload_end\n' > "$OUT/sections.tsv"
+# (settings: the sections' size and repeat overrides from the environment, if any)
+head -1 "$OUT/sections.tsv" 2>/dev/null | grep -q settings ||
+  printf 'section\tcommit\tdate\tload_start\tload_end\tsettings\n' > "$OUT/sections.tsv"
+settings=$(env | grep -E '^(SIZES|KINDS|REPEATS|BASELINE_REPEATS|RATES|TARGET_C|TARGET_SEEDS|LS_BENCH_QUICK|VORONOI_BENCH_[A-Z_]+)=' |
+  sort | tr '\n' ' ' | sed 's/ $//')
+[ -n "${REFERENCE_LS:-}" ] && settings="$settings REFERENCE_LS set"
 for s in "${sections[@]}"; do
   echo; echo "== $s"
   load_start=$(cut -d' ' -f1 /proc/loadavg)
@@ -35,8 +40,8 @@ for s in "${sections[@]}"; do
   mv "$OUT/$s.tsv.tmp" "$OUT/$s.tsv"
   column -t -s $'\t' "$OUT/$s.tsv"
   { awk -F'\t' -v s="$s" '$1 != s' "$OUT/sections.tsv"
-    printf '%s\t%s\t%s\t%s\t%s\n' "$s" "$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)" \
-      "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$load_start" "$(cut -d' ' -f1 /proc/loadavg)"; } > "$OUT/sections.tsv.tmp"
+    printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$s" "$(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo unknown)" \
+      "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$load_start" "$(cut -d' ' -f1 /proc/loadavg)" "$settings"; } > "$OUT/sections.tsv.tmp"
   mv "$OUT/sections.tsv.tmp" "$OUT/sections.tsv"
 done
 # The current tables: results/timing/bench/summary.tsv and docs/performance-tables.md

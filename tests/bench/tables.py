@@ -96,17 +96,21 @@ def voronoi_rows(rows):
 
 
 def cna_rows(rows):
+    """The whole command (no peer), and the engine in-process against the obvious method in-process."""
     out = []
     by_key = {(r["case"], r["n"], r["cutoffs"]): r for r in rows}
     for r in rows:
-        if not r["case"].startswith("cli_"):
-            continue
-        kind = r["case"][4:]
-        base = by_key.get((f"baseline_{kind}", r["n"], r["cutoffs"]))
-        cpu, bcpu = num(r["seconds"]), num(base["seconds"]) if base else None
-        out.append(row("cna", f"{kind}, {r['cutoffs']} cutoff(s)", int(r["n"]), cpu, num(r["pairs_per_second"]),
-                       "pairs/s", "sorted-list baseline (in-process)" if base else "", bcpu,
-                       bcpu / cpu if bcpu and cpu else None, r["load"]))
+        if r["case"].startswith("cli_"):
+            kind = r["case"][4:]
+            out.append(row("cna", f"{kind}, {r['cutoffs']} cutoff(s), whole command", int(r["n"]), num(r["seconds"]),
+                           num(r["pairs_per_second"]), "pairs/s", load=r["load"]))
+        elif r["case"].startswith("engine_"):
+            kind = r["case"][7:]
+            base = by_key.get((f"baseline_{kind}", r["n"], r["cutoffs"]))
+            cpu, bcpu = num(r["seconds"]), num(base["seconds"]) if base else None
+            out.append(row("cna", f"{kind}, {r['cutoffs']} cutoff(s), engine", int(r["n"]), cpu,
+                           num(r["pairs_per_second"]), "pairs/s", "sorted-list baseline (in-process)" if base else "",
+                           bcpu, bcpu / cpu if bcpu and cpu else None, r["load"]))
     return out
 
 
@@ -141,16 +145,19 @@ def markdown(machine, sections, tables):
              f"load average at the start {m.get('load_average', '?')} (the machine was shared).", ""]
     names = {"ls": "Lubachevsky-Stillinger (`granpack generate ls`, in-process run)",
              "voronoi": "Periodic Voronoi (`granpack voronoi`, whole process)",
-             "cna": "Common neighbours (`granpack cna`, whole process)",
+             "cna": "Common neighbours (`granpack cna`: whole command, and the engine in-process against the obvious method)",
              "jt": "Jodrey-Tory (`granpack generate jt`, whole process)"}
     sec = {r["section"]: r for r in sections}
     for engine, rows in tables.items():
         if not rows:
+            lines += [f"## {names[engine]}", "", f"Not in this record: run `make bench` (or `tests/bench/run.sh "
+                      f"build/bin/granpack {engine}`).", ""]
             continue
         s = sec.get(engine, {})
         lines += [f"## {names[engine]}", "",
                   f"Run at commit {s.get('commit', '?')}, {s.get('date', '?')}, load average "
-                  f"{s.get('load_start', '?')} -> {s.get('load_end', '?')}.", "",
+                  f"{s.get('load_start', '?')} -> {s.get('load_end', '?')}; settings: {s.get('settings') or 'defaults'}.",
+                  "",
                   "| case | N | CPU s | rate | peer | peer CPU s | speedup | load |", "|---|---:|---:|---:|---|---:|---:|---:|"]
         for r in rows:
             rate = f"{fmt(r['rate'])} {r['rate_unit']}" if r["rate"] is not None else "-"
