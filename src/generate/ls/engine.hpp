@@ -34,8 +34,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "generate/ls/cell_list.hpp"
 #include "generate/ls/event_calendar.hpp"
+#include "geometry/cell_list.hpp"
 #include "geometry/vec3.hpp"
 #include "util/huge_pages.hpp"
 
@@ -158,7 +158,7 @@ class Engine {
   struct alignas(64) ParticleState {
     BoundingSphere sphere;              // with neighbour lists
     PendingEvent event;
-    std::array<std::int16_t, 3> coord;  // cell coordinates
+    CellList::Coord coord;              // cell coordinates
     std::uint32_t cell;                 // flat cell index
     std::uint32_t original;             // internal index -> original index
   };

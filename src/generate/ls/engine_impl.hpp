@@ -11,15 +11,6 @@
 
 namespace granpack::ls {
 
-// Image codes: (mx + 1) + 3 (my + 1) + 9 (mz + 1) for offsets m in {-1, 0, 1}^3 box sides.
-constexpr std::uint8_t image_code(int mx, int my, int mz) { return std::uint8_t((mx + 1) + 3 * (my + 1) + 9 * (mz + 1)); }
-inline void image_offset(std::uint8_t code, double m[3]) {
-  m[0] = double(code % 3) - 1.0;
-  m[1] = double((code / 3) % 3) - 1.0;
-  m[2] = double(code / 9) - 1.0;
-}
-constexpr std::uint8_t opposite_image(std::uint8_t code) { return std::uint8_t(26 - code); }
-
 // True when the contact time of a closing pair (b < 0, a > 0, c > 0) is certainly not below `limit`, without
 // the square root: the root c / (sqrt(b^2 - ac) - b) exceeds c / (2|b|) when ac > 0. Most candidates of a
 // prediction are rejected here (their contact is later than the best so far or than their own next event).
@@ -155,9 +146,6 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   const double t0 = now_;
   const double dti = t0 - bi.t;
   const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
-  const int n = cells_.per_side();
-  const auto& ci = state_[i].coord;
-
   // Collisions with the particles of the 27 neighbour cells (and their images). Three passes, so that the
   // memory latency is paid once per pass rather than once per candidate (at N = 1e5 the bodies do not fit in
   // cache, and a serial miss per candidate made this loop 3x slower per event than at 1e4): find the 27 cells
@@ -165,24 +153,12 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   // order as a plain triple loop would (same arithmetic, same result).
   std::uint32_t cell[27];
   std::uint8_t cell_image[27];
-  for (int dz = -1, q = 0; dz <= 1; ++dz) {
-    int cz = ci[2] + dz;
-    const int mz = cz < 0 ? -1 : (cz >= n ? 1 : 0);
-    cz -= mz * n;
-    for (int dy = -1; dy <= 1; ++dy) {
-      int cy = ci[1] + dy;
-      const int my = cy < 0 ? -1 : (cy >= n ? 1 : 0);
-      cy -= my * n;
-      for (int dx = -1; dx <= 1; ++dx, ++q) {
-        int cx = ci[0] + dx;
-        const int mx = cx < 0 ? -1 : (cx >= n ? 1 : 0);
-        cx -= mx * n;
-        cell[q] = cells_.index(cx, cy, cz);
-        cell_image[q] = image_code(mx, my, mz);
-        cells_.prefetch(cell[q]);
-      }
-    }
-  }
+  int q = 0;
+  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t c, std::uint8_t image) {
+    cell[q] = c;
+    cell_image[q++] = image;
+    cells_.prefetch(c);
+  });
   if (candidates_.size() < 27 * std::size_t(cells_.capacity())) candidates_.resize(27 * std::size_t(cells_.capacity()));
   Candidate* cand = candidates_.data();
   std::uint32_t m = 0;
@@ -259,11 +235,6 @@ bool Engine<Calendar>::exit_before(std::uint32_t i, const double xi[3], double t
   return !(d2 < left * left * (1.0 - 1e-9));
 }
 
-// The nearest periodic image of a coordinate difference (valid for |d| < 1/2 after unwrapping by one box,
-// which holds for listed pairs: positions stay in [0, 1) up to round-off and pairs are closer than a cell).
-inline double nearest(double d) { return d > 0.5 ? d - 1.0 : (d < -0.5 ? d + 1.0 : d); }
-inline int image_of(double d) { return d > 0.5 ? 1 : (d < -0.5 ? -1 : 0); }
-
 template <class Calendar>
 double Engine<Calendar>::exit_time(std::uint32_t i, const double xi[3]) const {
   // The core (centre x(t), radius r(t)) leaves the bounding sphere when |x - c| = rho - r(t): with
@@ -318,8 +289,9 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
     const std::uint32_t j = list[s];
     const Body& bj = body_[j];
     const double dtj = t0 - bj.t;
-    const double r[3] = {nearest(xi[0] - (bj.x[0] + bj.v[0] * dtj)), nearest(xi[1] - (bj.x[1] + bj.v[1] * dtj)),
-                         nearest(xi[2] - (bj.x[2] + bj.v[2] * dtj))};
+    const double r[3] = {nearest_image(xi[0] - (bj.x[0] + bj.v[0] * dtj)),
+                         nearest_image(xi[1] - (bj.x[1] + bj.v[1] * dtj)),
+                         nearest_image(xi[2] - (bj.x[2] + bj.v[2] * dtj))};
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;
@@ -337,9 +309,9 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
     // The image that brings the partner next to i, for process_collision.
     const Body& bj = body_[partner];
     const double dtj = t0 - bj.t;
-    double m[3];
-    for (int k = 0; k < 3; ++k) m[k] = image_of(xi[k] - (bj.x[k] + bj.v[k] * dtj));
-    image = image_code(int(m[0]), int(m[1]), int(m[2]));
+    int m[3];
+    for (int k = 0; k < 3; ++k) m[k] = image_shift(xi[k] - (bj.x[k] + bj.v[k] * dtj));
+    image = image_code(m[0], m[1], m[2]);
     steal(i, partner, best, image);
   } else if (exit < transfer) {
     schedule(i, exit, EventKind::kExit, 0, 0);
@@ -397,30 +369,24 @@ void Engine<Calendar>::rebuild_list(std::uint32_t i) {
   BoundingSphere& si = state_[i].sphere;
   for (int k = 0; k < 3; ++k) si.c[k] = body_[i].x[k];
   si.rho = radius() + skin();
-  const int n = cells_.per_side();
-  const auto& ci = state_[i].coord;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const std::uint32_t cell =
-            cells_.index((ci[0] + dx + n) % n, (ci[1] + dy + n) % n, (ci[2] + dz + n) % n);
-        const std::uint32_t* members = cells_.members(cell);
-        for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
-          const std::uint32_t j = members[s];
-          if (j == i) continue;
-          const BoundingSphere& sj = state_[j].sphere;
-          double d2 = 0;
-          for (int k = 0; k < 3; ++k) {
-            const double d = nearest(si.c[k] - sj.c[k]);
-            d2 += d * d;
-          }
-          const double reach = (si.rho + sj.rho) * (1.0 + 1e-12);
-          if (d2 < reach * reach) {
-            list_add(i, j);
-            list_add(j, i);
-          }
-        }
+  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t) {
+    const std::uint32_t* members = cells_.members(cell);
+    for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+      const std::uint32_t j = members[s];
+      if (j == i) continue;
+      const BoundingSphere& sj = state_[j].sphere;
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double d = nearest_image(si.c[k] - sj.c[k]);
+        d2 += d * d;
       }
+      const double reach = (si.rho + sj.rho) * (1.0 + 1e-12);
+      if (d2 < reach * reach) {
+        list_add(i, j);
+        list_add(j, i);
+      }
+    }
+  });
   ++counters_.list_rebuilds;
 }
 
@@ -437,29 +403,23 @@ bool Engine<Calendar>::use_neighbour_lists() {
   }
   // Every pair once (j > i): each cell pair within reach is met once per image, and with >= 3 cells per side
   // the nearest image is the only one within reach.
-  const int nc = cells_.per_side();
   for (std::uint32_t i = 0; i < n; ++i) {
-    const auto& ci = state_[i].coord;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const std::uint32_t cell =
-              cells_.index((ci[0] + dx + nc) % nc, (ci[1] + dy + nc) % nc, (ci[2] + dz + nc) % nc);
-          for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
-            const std::uint32_t j = cells_.members(cell)[s];
-            if (j <= i) continue;
-            double d2 = 0;
-            for (int k = 0; k < 3; ++k) {
-              const double d = nearest(state_[i].sphere.c[k] - state_[j].sphere.c[k]);
-              d2 += d * d;
-            }
-            const double reach = 2.0 * rho * (1.0 + 1e-12);
-            if (d2 < reach * reach) {
-              list_add(i, j);
-              list_add(j, i);
-            }
-          }
+    cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t) {
+      for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+        const std::uint32_t j = cells_.members(cell)[s];
+        if (j <= i) continue;
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+          const double d = nearest_image(state_[i].sphere.c[k] - state_[j].sphere.c[k]);
+          d2 += d * d;
         }
+        const double reach = 2.0 * rho * (1.0 + 1e-12);
+        if (d2 < reach * reach) {
+          list_add(i, j);
+          list_add(j, i);
+        }
+      }
+    });
   }
   lists_ = true;
   return true;
@@ -509,16 +469,14 @@ void Engine<Calendar>::process_transfer(std::uint32_t i) {
   advance(i);
   const int axis = state_[i].event.code / 2;
   const bool up = state_[i].event.code % 2 == 1;
-  const int n = cells_.per_side();
-  int c = state_[i].coord[axis] + (up ? 1 : -1);
-  if (c == n || c < 0) {
-    const double shift = c == n ? -1.0 : 1.0;
-    c = c == n ? 0 : n - 1;
+  const WrappedCell c = wrap_cell(state_[i].coord[axis] + (up ? 1 : -1), cells_.per_side());
+  if (c.image != 0) {  // across the box: the particle moves to the image inside it
+    const double shift = -double(c.image);
     body_[i].x[axis] += shift;
     if (lists_) state_[i].sphere.c[axis] += shift;
   }
   cells_.remove(i, state_[i].cell);
-  state_[i].coord[axis] = std::int16_t(c);
+  state_[i].coord[axis] = std::int16_t(c.cell);
   state_[i].cell = cells_.index(state_[i].coord[0], state_[i].coord[1], state_[i].coord[2]);
   cells_.insert(i, state_[i].cell);
   ++counters_.transfers;
@@ -627,36 +585,27 @@ Vec3 Engine<Calendar>::position(std::size_t i) const {
 
 template <class Calendar>
 double Engine<Calendar>::min_distance() const {
-  const int n = cells_.per_side();
   double best2 = kNever;
   for (std::uint32_t i = 0; i < body_.size(); ++i) {
     const Body& bi = body_[i];
     const double dti = now_ - bi.t;
     const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
-    const auto& ci = state_[i].coord;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
-          double m[3];
-          for (int k = 0; k < 3; ++k) {
-            m[k] = c[k] < 0 ? -1.0 : (c[k] >= n ? 1.0 : 0.0);
-            c[k] -= int(m[k]) * n;
-          }
-          const std::uint32_t cell = cells_.index(c[0], c[1], c[2]);
-          for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
-            const std::uint32_t j = cells_.members(cell)[s];
-            if (j == i) continue;
-            const Body& bj = body_[j];
-            const double dtj = now_ - bj.t;
-            double d2 = 0;
-            for (int k = 0; k < 3; ++k) {
-              const double d = xi[k] - (bj.x[k] + bj.v[k] * dtj + m[k]);
-              d2 += d * d;
-            }
-            if (d2 < best2) best2 = d2;
-          }
+    cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t image) {
+      double m[3];
+      image_offset(image, m);
+      for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+        const std::uint32_t j = cells_.members(cell)[s];
+        if (j == i) continue;
+        const Body& bj = body_[j];
+        const double dtj = now_ - bj.t;
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+          const double d = xi[k] - (bj.x[k] + bj.v[k] * dtj + m[k]);
+          d2 += d * d;
         }
+        if (d2 < best2) best2 = d2;
+      }
+    });
   }
   return std::sqrt(best2);
 }

@@ -1,8 +1,8 @@
-#include "generate/ls/cell_list.hpp"
+#include "geometry/cell_list.hpp"
 
 #include <stdexcept>
 
-namespace granpack::ls {
+namespace granpack {
 
 CellList::CellList(int cells_per_side, std::size_t particles) : n_(cells_per_side), width_(1.0 / cells_per_side) {
   if (n_ < 1 || n_ > 1024) throw std::logic_error("CellList: cells per side out of range");
@@ -40,4 +40,4 @@ void CellList::grow() {
   capacity_ = bigger;
 }
 
-}  // namespace granpack::ls
+}  // namespace granpack
