@@ -46,6 +46,11 @@ struct alignas(64) Body {
   double t;           // local time of the last update
   double v[3];        // velocity
   double event_time;  // this particle's pending event (copy of the calendar's key, read by neighbours)
+  // The position at time `now` (unwrapped): stored at the particle's last event, extrapolated on demand.
+  void position_at(double now, double out[3]) const {
+    const double dt = now - t;
+    for (int k = 0; k < 3; ++k) out[k] = x[k] + v[k] * dt;
+  }
 };
 
 enum class EventKind : std::uint8_t { kNone, kCollision, kTransfer, kCheck, kExit };

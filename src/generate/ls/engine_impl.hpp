@@ -94,8 +94,7 @@ void Engine<Calendar>::reorder_by_cell() {
 template <class Calendar>
 void Engine<Calendar>::advance(std::uint32_t i) {
   Body& b = body_[i];
-  const double dt = now_ - b.t;
-  for (int k = 0; k < 3; ++k) b.x[k] += b.v[k] * dt;
+  b.position_at(now_, b.x);
   b.t = now_;
 }
 
@@ -144,8 +143,8 @@ template <class Calendar>
 void Engine<Calendar>::predict_cells(std::uint32_t i) {
   const Body& bi = body_[i];
   const double t0 = now_;
-  const double dti = t0 - bi.t;
-  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+  double xi[3];
+  bi.position_at(t0, xi);
   // Collisions with the particles of the 27 neighbour cells (and their images). Three passes, so that the
   // memory latency is paid once per pass rather than once per candidate (at N = 1e5 the bodies do not fit in
   // cache, and a serial miss per candidate made this loop 3x slower per event than at 1e4): find the 27 cells
@@ -183,9 +182,9 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
     double off[3];
     image_offset(cand[s].image, off);
     const Body& bj = body_[j];
-    const double dtj = t0 - bj.t;
-    const double r[3] = {xi[0] - (bj.x[0] + bj.v[0] * dtj + off[0]), xi[1] - (bj.x[1] + bj.v[1] * dtj + off[1]),
-                         xi[2] - (bj.x[2] + bj.v[2] * dtj + off[2])};
+    double xj[3];
+    bj.position_at(t0, xj);
+    const double r[3] = {xi[0] - (xj[0] + off[0]), xi[1] - (xj[1] + off[1]), xi[2] - (xj[2] + off[2])};
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;
@@ -273,8 +272,8 @@ template <class Calendar>
 void Engine<Calendar>::predict_listed(std::uint32_t i) {
   const Body& bi = body_[i];
   const double t0 = now_;
-  const double dti = t0 - bi.t;
-  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+  double xi[3];
+  bi.position_at(t0, xi);
   const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
   const double rate = 2.0 * growth_rate_;
   double best = kNever;
@@ -288,10 +287,9 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   for (std::uint32_t s = 0; s < count; ++s) {
     const std::uint32_t j = list[s];
     const Body& bj = body_[j];
-    const double dtj = t0 - bj.t;
-    const double r[3] = {nearest_image(xi[0] - (bj.x[0] + bj.v[0] * dtj)),
-                         nearest_image(xi[1] - (bj.x[1] + bj.v[1] * dtj)),
-                         nearest_image(xi[2] - (bj.x[2] + bj.v[2] * dtj))};
+    double xj[3];
+    bj.position_at(t0, xj);
+    const double r[3] = {nearest_image(xi[0] - xj[0]), nearest_image(xi[1] - xj[1]), nearest_image(xi[2] - xj[2])};
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;
@@ -308,9 +306,10 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   if (found) {
     // The image that brings the partner next to i, for process_collision.
     const Body& bj = body_[partner];
-    const double dtj = t0 - bj.t;
+    double xj[3];
+    bj.position_at(t0, xj);
     int m[3];
-    for (int k = 0; k < 3; ++k) m[k] = image_shift(xi[k] - (bj.x[k] + bj.v[k] * dtj));
+    for (int k = 0; k < 3; ++k) m[k] = image_shift(xi[k] - xj[k]);
     image = image_code(m[0], m[1], m[2]);
     steal(i, partner, best, image);
   } else if (exit < transfer) {
@@ -573,9 +572,11 @@ Vec3 Engine<Calendar>::momentum() const {
 template <class Calendar>
 Vec3 Engine<Calendar>::position(std::size_t i) const {
   const Body& b = body_[slot_[i]];
+  double at[3];
+  b.position_at(now_, at);
   Vec3 x;
   for (int k = 0; k < 3; ++k) {
-    double y = b.x[k] + b.v[k] * (now_ - b.t);
+    double y = at[k];
     y -= std::floor(y);
     if (y >= 1.0) y = 0.0;
     x[k] = y;
@@ -588,8 +589,8 @@ double Engine<Calendar>::min_distance() const {
   double best2 = kNever;
   for (std::uint32_t i = 0; i < body_.size(); ++i) {
     const Body& bi = body_[i];
-    const double dti = now_ - bi.t;
-    const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+    double xi[3];
+    bi.position_at(now_, xi);
     cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t image) {
       double m[3];
       image_offset(image, m);
@@ -597,10 +598,11 @@ double Engine<Calendar>::min_distance() const {
         const std::uint32_t j = cells_.members(cell)[s];
         if (j == i) continue;
         const Body& bj = body_[j];
-        const double dtj = now_ - bj.t;
+        double xj[3];
+        bj.position_at(now_, xj);
         double d2 = 0;
         for (int k = 0; k < 3; ++k) {
-          const double d = xi[k] - (bj.x[k] + bj.v[k] * dtj + m[k]);
+          const double d = xi[k] - (xj[k] + m[k]);
           d2 += d * d;
         }
         if (d2 < best2) best2 = d2;
