@@ -48,8 +48,10 @@ struct alignas(64) Body {
   double event_time;  // this particle's pending event (copy of the calendar's key, read by neighbours)
   // The position at time `now` (unwrapped): stored at the particle's last event, extrapolated on demand.
   void position_at(double now, double out[3]) const {
-    const double dt = now - t;
-    for (int k = 0; k < 3; ++k) out[k] = x[k] + v[k] * dt;
+    const double dt = now - t;  // written out, not as a loop: GCC -O2 keeps a 3-trip loop rolled
+    out[0] = x[0] + v[0] * dt;
+    out[1] = x[1] + v[1] * dt;
+    out[2] = x[2] + v[2] * dt;
   }
 };
 
