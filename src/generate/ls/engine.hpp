@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "generate/ls/event_calendar.hpp"
+#include "generate/ls/neighbour_lists.hpp"
 #include "geometry/cell_list.hpp"
 #include "geometry/vec3.hpp"
 #include "util/huge_pages.hpp"
@@ -56,11 +57,6 @@ struct alignas(64) Body {
 };
 
 enum class EventKind : std::uint8_t { kNone, kCollision, kTransfer, kCheck, kExit };
-
-struct BoundingSphere {
-  double c[3];  // centre, in the frame of the particle's position
-  double rho;   // radius (box units)
-};
 
 struct PendingEvent {
   std::uint32_t partner;  // collision partner
@@ -119,7 +115,7 @@ class Engine {
   // Switches the prediction to neighbour lists (after synchronize(), before predict_all()); false if the box
   // has fewer than 3 cells per side or the cells leave no room for a skin.
   bool use_neighbour_lists();
-  bool neighbour_lists() const { return lists_; }
+  bool neighbour_lists() const { return use_lists_; }
   void predict_all();
 
   double mean_square_speed() const;  // <v^2>
@@ -139,7 +135,7 @@ class Engine {
  private:
   void reorder_by_cell();
   void advance(std::uint32_t i);
-  void predict(std::uint32_t i) { lists_ ? predict_listed(i) : predict_cells(i); }
+  void predict(std::uint32_t i) { use_lists_ ? predict_listed(i) : predict_cells(i); }
   void predict_cells(std::uint32_t i);
   // Memory-latency hiding (no effect on results): ask for the lines a prediction of i will read, or for the
   // bodies of i's listed neighbours, before they are needed. At N >= 1e5 the state does not fit in cache.
@@ -147,15 +143,10 @@ class Engine {
   void prefetch_neighbours(std::uint32_t i) const;
   void predict_listed(std::uint32_t i);
   double transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const;
-  double exit_time(std::uint32_t i, const double xi[3]) const;
   bool face_before(std::uint32_t i, const double xi[3], double tau) const;
-  bool exit_before(std::uint32_t i, const double xi[3], double tau) const;
   void steal(std::uint32_t i, std::uint32_t j, double t, std::uint8_t image);
   double skin() const;
   void rebuild_list(std::uint32_t i);
-  void list_add(std::uint32_t i, std::uint32_t j);
-  void list_remove(std::uint32_t i, std::uint32_t j);
-  void grow_lists();
   void schedule(std::uint32_t i, double t, EventKind kind, std::uint32_t partner, std::uint8_t code);
   void process_collision(std::uint32_t i, CycleReport& report);
   void process_transfer(std::uint32_t i);
@@ -175,22 +166,14 @@ class Engine {
   HugePageVector<std::uint32_t> slot_;  // original index -> internal index
   CellList cells_;
   Calendar calendar_;
-  bool lists_ = false;
+  bool use_lists_ = false;
   // predict_cells' gathered candidates (27 cells' worth; grows with the cell capacity).
   struct Candidate {
     std::uint32_t j;
     std::uint8_t image;
   };
   std::vector<Candidate> candidates_;
-  // Particle i's list: list_of(i)[0] = count, then the neighbours; list_stride_ words per particle, a multiple
-  // of one cache line (16 words), so a list of up to 15 neighbours is a single line.
-  struct alignas(64) ListLine {
-    std::uint32_t word[16];
-  };
-  std::uint32_t list_stride_ = 16;
-  HugePageVector<ListLine> list_;
-  std::uint32_t* list_of(std::uint32_t i) { return list_[0].word + std::size_t(i) * list_stride_; }
-  const std::uint32_t* list_of(std::uint32_t i) const { return list_[0].word + std::size_t(i) * list_stride_; }
+  NeighbourLists lists_;
   double now_ = 0, r0_ = 0, growth_rate_ = 0;
   EngineCounters counters_;
 };

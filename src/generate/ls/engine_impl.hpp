@@ -73,18 +73,7 @@ void Engine<Calendar>::reorder_by_cell() {
     state[k] = state_[order[k]];
     slot_[state[k].original] = std::uint32_t(k);
   }
-  if (lists_) {
-    std::vector<std::uint32_t> renumber(n);
-    for (std::uint32_t k = 0; k < n; ++k) renumber[order[k]] = k;
-    HugePageVector<ListLine> lines(list_.size());
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t* from = list_of(order[k]);
-      std::uint32_t* to = lines[0].word + k * list_stride_;
-      to[0] = from[0];
-      for (std::uint32_t q = 1; q <= from[0]; ++q) to[q] = renumber[from[q]];
-    }
-    list_.swap(lines);
-  }
+  if (use_lists_) lists_.renumber(order);
   body_.swap(body);
   state_.swap(state);
   cells_.clear();
@@ -217,55 +206,16 @@ bool Engine<Calendar>::face_before(std::uint32_t i, const double xi[3], double t
 }
 
 template <class Calendar>
-bool Engine<Calendar>::exit_before(std::uint32_t i, const double xi[3], double tau) const {
-  // f(t) = |D + v t|^2 - (M - G t)^2 is negative at 0; if it is convex (|v| >= G) and still clearly negative
-  // at tau with margin left, the core stays inside on [0, tau]. Otherwise the exact time decides.
-  const Body& b = body_[i];
-  const BoundingSphere& s = state_[i].sphere;
-  const double g = growth_rate_;
-  const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
-  const double left = s.rho - radius() - g * tau;
-  if (!(a >= 0) || !(left > 0)) return true;
-  double d2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = xi[k] - s.c[k] + b.v[k] * tau;
-    d2 += d * d;
-  }
-  return !(d2 < left * left * (1.0 - 1e-9));
-}
-
-template <class Calendar>
-double Engine<Calendar>::exit_time(std::uint32_t i, const double xi[3]) const {
-  // The core (centre x(t), radius r(t)) leaves the bounding sphere when |x - c| = rho - r(t): with
-  // D = x - c, M = rho - r now, |D + v tau| = M - G tau, a quadratic with f(0) = |D|^2 - M^2 <= 0.
-  const Body& b = body_[i];
-  const BoundingSphere& s = state_[i].sphere;
-  const double g = growth_rate_;
-  const double d[3] = {xi[0] - s.c[0], xi[1] - s.c[1], xi[2] - s.c[2]};
-  const double m = s.rho - radius();
-  const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
-  const double q = d[0] * b.v[0] + d[1] * b.v[1] + d[2] * b.v[2] + m * g;
-  const double c = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - m * m;
-  if (!(m > 0) || c >= 0) return now_;  // at the boundary already: rebuild now
-  double tau;
-  if (q > 0) tau = -c / (q + std::sqrt(std::max(0.0, q * q - a * c)));
-  else if (a > 0) tau = (std::sqrt(q * q - a * c) - q) / a;
-  else tau = g > 0 ? m / g : kNever;
-  if (g > 0 && tau > m / g) tau = m / g;  // the skin is used up by growth alone by then
-  return now_ + tau * (1.0 - 1e-9);      // a hair early: an early rebuild is harmless, a late one is not
-}
-
-template <class Calendar>
 void Engine<Calendar>::prefetch_for_prediction(std::uint32_t i) const {
   __builtin_prefetch(&body_[i]);
   __builtin_prefetch(&state_[i]);
-  if (lists_) __builtin_prefetch(list_of(i));
+  if (use_lists_) lists_.prefetch(i);
 }
 
 template <class Calendar>
 void Engine<Calendar>::prefetch_neighbours(std::uint32_t i) const {
-  const std::uint32_t* list = list_of(i);
-  for (std::uint32_t s = 1; s <= list[0]; ++s) __builtin_prefetch(&body_[list[s]]);
+  const std::uint32_t* list = lists_.members(i);
+  for (std::uint32_t s = 0, count = lists_.count(i); s < count; ++s) __builtin_prefetch(&body_[list[s]]);
 }
 
 template <class Calendar>
@@ -280,8 +230,8 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   std::uint32_t partner = 0;
   std::uint8_t image = 0;
   bool found = false;
-  const std::uint32_t* list = list_of(i) + 1;
-  const std::uint32_t count = list[-1];
+  const std::uint32_t* list = lists_.members(i);
+  const std::uint32_t count = lists_.count(i);
   // The neighbours' lines are the latency of this loop: ask for all of them at once.
   for (std::uint32_t s = 0; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
   for (std::uint32_t s = 0; s < count; ++s) {
@@ -301,7 +251,10 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   // Transfer and exit, computed exactly only if they may come before the collision found.
   std::uint8_t face = 0;
   const double transfer = found && !face_before(i, xi, best - t0) ? kNever : transfer_time(i, xi, face);
-  const double exit = found && !exit_before(i, xi, best - t0) ? kNever : exit_time(i, xi);
+  const BoundingSphere& sphere = state_[i].sphere;
+  const double exit = found && !exit_within(xi, bi.v, radius(), growth_rate_, sphere, best - t0)
+                          ? kNever
+                          : now_ + exit_delay(xi, bi.v, radius(), growth_rate_, sphere);
   if (found && !(best < transfer && best < exit)) found = false;
   if (found) {
     // The image that brings the partner next to i, for process_collision.
@@ -327,43 +280,8 @@ double Engine<Calendar>::skin() const {
 }
 
 template <class Calendar>
-void Engine<Calendar>::grow_lists() {
-  const std::uint32_t bigger = list_stride_ * 2;
-  HugePageVector<ListLine> lines(body_.size() * bigger / 16);
-  for (std::uint32_t i = 0; i < body_.size(); ++i) {
-    const std::uint32_t* from = list_of(i);
-    std::uint32_t* to = lines[0].word + std::size_t(i) * bigger;
-    for (std::uint32_t q = 0; q <= from[0]; ++q) to[q] = from[q];
-  }
-  list_.swap(lines);
-  list_stride_ = bigger;
-}
-
-template <class Calendar>
-void Engine<Calendar>::list_add(std::uint32_t i, std::uint32_t j) {
-  if (list_of(i)[0] == list_stride_ - 1) grow_lists();
-  std::uint32_t* l = list_of(i);
-  l[++l[0]] = j;
-}
-
-template <class Calendar>
-void Engine<Calendar>::list_remove(std::uint32_t i, std::uint32_t j) {
-  std::uint32_t* l = list_of(i);
-  const std::uint32_t count = l[0];
-  for (std::uint32_t k = 1; k <= count; ++k)
-    if (l[k] == j) {
-      l[k] = l[count];
-      --l[0];
-      return;
-    }
-  throw std::logic_error("Engine: neighbour lists out of sync");
-}
-
-template <class Calendar>
 void Engine<Calendar>::rebuild_list(std::uint32_t i) {
-  std::uint32_t* old = list_of(i);
-  for (std::uint32_t k = 1; k <= old[0]; ++k) list_remove(old[k], i);
-  old[0] = 0;
+  lists_.unlink_all(i);
   advance(i);
   BoundingSphere& si = state_[i].sphere;
   for (int k = 0; k < 3; ++k) si.c[k] = body_[i].x[k];
@@ -372,18 +290,7 @@ void Engine<Calendar>::rebuild_list(std::uint32_t i) {
     const std::uint32_t* members = cells_.members(cell);
     for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
       const std::uint32_t j = members[s];
-      if (j == i) continue;
-      const BoundingSphere& sj = state_[j].sphere;
-      double d2 = 0;
-      for (int k = 0; k < 3; ++k) {
-        const double d = nearest_image(si.c[k] - sj.c[k]);
-        d2 += d * d;
-      }
-      const double reach = (si.rho + sj.rho) * (1.0 + 1e-12);
-      if (d2 < reach * reach) {
-        list_add(i, j);
-        list_add(j, i);
-      }
+      if (j != i && spheres_overlap(si, state_[j].sphere)) lists_.link(i, j);
     }
   });
   ++counters_.list_rebuilds;
@@ -393,34 +300,24 @@ template <class Calendar>
 bool Engine<Calendar>::use_neighbour_lists() {
   if (cells_.per_side() < 3 || !(skin() > 1e-3 * cells_.width())) return false;
   const std::size_t n = body_.size();
-  list_.assign(n * list_stride_ / 16, ListLine{});
+  lists_.assign(n);
   const double rho = radius() + skin();
   for (std::uint32_t i = 0; i < n; ++i) {
     advance(i);
     for (int k = 0; k < 3; ++k) state_[i].sphere.c[k] = body_[i].x[k];
     state_[i].sphere.rho = rho;
   }
-  // Every pair once (j > i): each cell pair within reach is met once per image, and with >= 3 cells per side
-  // the nearest image is the only one within reach.
+  // Every pair once (j > i): with >= 3 cells per side each cell pair is met once, and the nearest image is
+  // the only one within reach.
   for (std::uint32_t i = 0; i < n; ++i) {
     cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t) {
       for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
         const std::uint32_t j = cells_.members(cell)[s];
-        if (j <= i) continue;
-        double d2 = 0;
-        for (int k = 0; k < 3; ++k) {
-          const double d = nearest_image(state_[i].sphere.c[k] - state_[j].sphere.c[k]);
-          d2 += d * d;
-        }
-        const double reach = 2.0 * rho * (1.0 + 1e-12);
-        if (d2 < reach * reach) {
-          list_add(i, j);
-          list_add(j, i);
-        }
+        if (j > i && spheres_overlap(state_[i].sphere, state_[j].sphere)) lists_.link(i, j);
       }
     });
   }
-  lists_ = true;
+  use_lists_ = true;
   return true;
 }
 
@@ -458,7 +355,7 @@ void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
   // The partner's pending event is now a check at this instant (so i cannot pick it again now); both
   // re-predict, i first, as in the reference.
   state_[j].event.kind = EventKind::kCheck;
-  if (lists_) prefetch_neighbours(j);  // j's list line was asked for on entry; its neighbours load meanwhile
+  if (use_lists_) prefetch_neighbours(j);  // j's list line was asked for on entry; its neighbours load meanwhile
   predict(i);
   predict(j);
 }
@@ -472,7 +369,7 @@ void Engine<Calendar>::process_transfer(std::uint32_t i) {
   if (c.image != 0) {  // across the box: the particle moves to the image inside it
     const double shift = -double(c.image);
     body_[i].x[axis] += shift;
-    if (lists_) state_[i].sphere.c[axis] += shift;
+    if (use_lists_) state_[i].sphere.c[axis] += shift;
   }
   cells_.remove(i, state_[i].cell);
   state_[i].coord[axis] = std::int16_t(c.cell);
