@@ -26,8 +26,6 @@ void validate(const LsParameters& p) {
 LsResult generate_ls(const LsParameters& p, const std::function<void(const LsProgress&)>& on_cycle) {
   validate(p);
   if (p.calendar == LsCalendar::kCalendarQueue) return ls::run_protocol<ls::CalendarQueue>(p, on_cycle);
-  if (p.calendar == LsCalendar::kTournament) return ls::run_protocol<ls::TournamentCalendar>(p, on_cycle);
-  if (p.calendar == LsCalendar::kQuaternaryHeap) return ls::run_protocol<ls::QuaternaryHeapCalendar>(p, on_cycle);
   return ls::run_protocol<ls::BinaryHeapCalendar>(p, on_cycle);
 }
 

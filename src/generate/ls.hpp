@@ -26,7 +26,7 @@
 
 namespace granpack {
 
-enum class LsCalendar { kBinaryHeap, kQuaternaryHeap, kTournament, kCalendarQueue };
+enum class LsCalendar { kBinaryHeap, kCalendarQueue };
 
 struct LsParameters {
   std::size_t n = 0;

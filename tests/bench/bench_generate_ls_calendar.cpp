@@ -1,6 +1,7 @@
 // The event calendars on the engine's real update pattern: a jamming run is recorded (every reset and
 // update the engine makes, in two windows: the compression at 0.3 < phi < 0.5 and the caged regime once
-// Z > 1e4), then the trace is replayed on each calendar, best of 5, so machine load hardly matters.
+// Z > 1e4), then the trace is replayed on each calendar, best of 5, so machine load hardly matters. A calendar
+// whose sequence of tops differs from the binary heap's on the trace is an error (exit 1), not a row.
 //   bench_generate_ls_calendar N G
 // prints TSV rows: n, growth_rate, window, calendar, updates, ns_per_update.
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "alternative_calendars.hpp"
 #include "generate/ls/calendar_queue.hpp"
 #include "generate/ls/engine_impl.hpp"
 #include "generate/ls/protocol.hpp"
@@ -37,8 +39,10 @@ class RecordingCalendar : public granpack::ls::BinaryHeapCalendar {
 
 struct Stop {};
 
+// Best time of 5 replays; `tops` gets a hash of the sequence of tops (the same for every calendar that keeps
+// the contract).
 template <class Calendar>
-double replay(const std::vector<Op>& trace, std::size_t& updates) {
+double replay(const std::vector<Op>& trace, std::size_t& updates, std::uint64_t& tops) {
   double best = 1e300;
   for (int round = 0; round < 5; ++round) {
     Calendar cal;
@@ -50,12 +54,12 @@ double replay(const std::vector<Op>& trace, std::size_t& updates) {
         cal.reset(op.size, op.t);
       } else {
         cal.update(op.id, op.t);
-        sink += cal.top();
+        sink = sink * 1000003u + cal.top();
         ++updates;
       }
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (sink == 42) std::puts("");  // keep the loop
+    tops = sink;
     best = std::min(best, s);
   }
   return best;
@@ -95,10 +99,15 @@ int main(int argc, char** argv) {
                                     {"caged", &caged}}) {
     if (trace->empty()) continue;
     std::size_t updates = 0;
-    const double heap = replay<granpack::ls::BinaryHeapCalendar>(*trace, updates);
-    const double heap4 = replay<granpack::ls::QuaternaryHeapCalendar>(*trace, updates);
-    const double tour = replay<granpack::ls::TournamentCalendar>(*trace, updates);
-    const double queue = replay<granpack::ls::CalendarQueue>(*trace, updates);
+    std::uint64_t heap_tops = 0, heap4_tops = 0, tour_tops = 0, queue_tops = 0;
+    const double heap = replay<granpack::ls::BinaryHeapCalendar>(*trace, updates, heap_tops);
+    const double heap4 = replay<granpack::ls::QuaternaryHeapCalendar>(*trace, updates, heap4_tops);
+    const double tour = replay<granpack::ls::TournamentCalendar>(*trace, updates, tour_tops);
+    const double queue = replay<granpack::ls::CalendarQueue>(*trace, updates, queue_tops);
+    if (heap4_tops != heap_tops || tour_tops != heap_tops || queue_tops != heap_tops) {
+      std::fprintf(stderr, "bench_generate_ls_calendar: a calendar ordered the %s trace unlike the binary heap\n", name);
+      return 1;
+    }
     for (const auto& [cal, s] : {std::pair<const char*, double>{"binary_heap", heap}, {"quaternary_heap", heap4},
                                  {"tournament", tour}, {"calendar_queue", queue}})
       std::printf("%zu\t%g\t%s\t%s\t%zu\t%.2f\n", p.n, p.growth_rate, name, cal, updates, 1e9 * s / double(updates));

@@ -8,8 +8,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 
+#include "alternative_calendars.hpp"
 #include "generate/ls.hpp"
+#include "generate/ls/engine_impl.hpp"
+#include "generate/ls/protocol.hpp"
 
 namespace {
 double cpu_seconds() {
@@ -30,24 +34,29 @@ int main(int argc, char** argv) {
   p.growth_rate = std::strtod(argv[2], nullptr);
   p.seed = std::strtoull(argv[3], nullptr, 10);
   bool cycles = false;
+  std::string other;  // a calendar of the benchmarks' own (alternative_calendars.hpp)
   for (int k = 4; k < argc; ++k) {
     if (std::strcmp(argv[k], "--cycles") == 0) cycles = true;
-    else if (std::strcmp(argv[k], "--tournament") == 0) p.calendar = granpack::LsCalendar::kTournament;
+    else if (std::strcmp(argv[k], "--tournament") == 0 || std::strcmp(argv[k], "--heap4") == 0) other = argv[k];
     else if (std::strcmp(argv[k], "--queue") == 0) p.calendar = granpack::LsCalendar::kCalendarQueue;
     else if (std::strcmp(argv[k], "--heap") == 0) p.calendar = granpack::LsCalendar::kBinaryHeap;
-    else if (std::strcmp(argv[k], "--heap4") == 0) p.calendar = granpack::LsCalendar::kQuaternaryHeap;
     else if (std::strncmp(argv[k], "--lists=", 8) == 0) p.neighbour_lists_from_pressure = std::strtod(argv[k] + 8, nullptr);
     else p.max_events = std::strtoull(argv[k], nullptr, 10);
   }
   const double t0 = cpu_seconds();
   std::uint64_t cycle = 0;
-  const granpack::LsResult r = granpack::generate_ls(p, [&](const granpack::LsProgress& s) {
+  const auto on_cycle = [&](const granpack::LsProgress& s) {
     if (cycles)
       std::printf("cycle\t%llu\t%.6f\t%.4g\t%llu\t%llu\t%.3f\n", (unsigned long long)cycle, s.packing_fraction,
                   s.reduced_pressure, (unsigned long long)s.collisions, (unsigned long long)s.events,
                   cpu_seconds() - t0);
     ++cycle;
-  });
+  };
+  granpack::validate(p);
+  const granpack::LsResult r =
+      other == "--tournament" ? granpack::ls::run_protocol<granpack::ls::TournamentCalendar>(p, on_cycle)
+      : other == "--heap4"    ? granpack::ls::run_protocol<granpack::ls::QuaternaryHeapCalendar>(p, on_cycle)
+                              : granpack::generate_ls(p, on_cycle);
   const double cpu = cpu_seconds() - t0;
   rusage u{};
   getrusage(RUSAGE_SELF, &u);

@@ -71,14 +71,6 @@ TEST_CASE("test_generate_ls_calendar binary heap orders like a sorted list", "[g
   for (std::size_t n : {1, 2, 3, 7, 64, 100, 1000}) check_against_sorted_list<BinaryHeapCalendar>(n, n);
 }
 
-TEST_CASE("test_generate_ls_calendar 4-ary heap orders like a sorted list", "[generate][ls]") {
-  for (std::size_t n : {1, 2, 3, 4, 5, 7, 64, 100, 1000}) check_against_sorted_list<QuaternaryHeapCalendar>(n, n);
-}
-
-TEST_CASE("test_generate_ls_calendar tournament tree orders like a sorted list", "[generate][ls]") {
-  for (std::size_t n : {1, 2, 3, 7, 64, 100, 1000}) check_against_sorted_list<TournamentCalendar>(n, n);
-}
-
 TEST_CASE("test_generate_ls_calendar calendar queue orders like a sorted list", "[generate][ls]") {
   // n = 1000 is tuned after its first 1000 processed events, so both the untuned and the bucketed regime run;
   // resets retune from the measured rate; the heavy tail (up to 1e6 times the typical step) fills the overflow.

@@ -99,13 +99,11 @@ TEST_CASE("test_generate_ls_protocol every calendar gives the same run", "[gener
   p.calendar = LsCalendar::kBinaryHeap;
   const LsResult heap = generate_ls(p);
   REQUIRE(heap.stats.stop_reason == "jammed");
-  for (LsCalendar c : {LsCalendar::kCalendarQueue, LsCalendar::kTournament, LsCalendar::kQuaternaryHeap}) {
-    p.calendar = c;
-    const LsResult other = generate_ls(p);
-    CHECK(other.stats.collisions == heap.stats.collisions);
-    CHECK(other.stats.events == heap.stats.events);
-    CHECK(other.packing.positions == heap.packing.positions);
-  }
+  p.calendar = LsCalendar::kCalendarQueue;
+  const LsResult queue = generate_ls(p);
+  CHECK(queue.stats.collisions == heap.stats.collisions);
+  CHECK(queue.stats.events == heap.stats.events);
+  CHECK(queue.packing.positions == heap.packing.positions);
 }
 
 TEST_CASE("test_generate_ls_protocol tiny systems jam cleanly at every rate", "[generate][ls]") {

@@ -5,8 +5,6 @@
 namespace granpack::ls {
 
 template class Engine<BinaryHeapCalendar>;
-template class Engine<QuaternaryHeapCalendar>;
-template class Engine<TournamentCalendar>;
 template class Engine<CalendarQueue>;
 
 }  // namespace granpack::ls
