@@ -1,24 +1,25 @@
-// The LS protocol on top of the engine (see generate/ls.hpp for what it does and why): a template over the
-// event calendar, instantiated by generate/ls.cpp for its calendars and by benchmarks for their own.
+// The LS protocol on the engine (generate/ls.hpp says what it does and why), in four steps: grow (cycles of
+// growth and velocity rescaling until jammed, arrested, out of events or of motion), equilibrate (after an
+// arrest, at fixed diameter), then rescale and describe (ls/stored_packing.hpp). A template over the event
+// calendar, instantiated by generate/ls.cpp for its calendars and by benchmarks for their own.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <stdexcept>
+#include <vector>
 
-#include "analyze/contacts.hpp"
 #include "generate/ls.hpp"
 #include "generate/ls/engine.hpp"
 #include "generate/ls/initial_state.hpp"
 #include "generate/ls/observers.hpp"
 #include "generate/ls/pair_prediction.hpp"
-#include "geometry/box.hpp"
-#include "geometry/cell_grid.hpp"
-#include "util/error.hpp"
-#include "util/json.hpp"
+#include "generate/ls/stored_packing.hpp"
 
 namespace granpack::ls {
 
 constexpr double kDensestPacking = 0.74048048969306104;  // pi / sqrt(18): no packing of equal spheres is denser
-constexpr double kOverlapRefused = 1e-9;                 // relative overlap that would mean a defect
 
 inline double radius_at(double fraction, std::size_t n) { return std::cbrt(3.0 * fraction / (4.0 * M_PI * double(n))); }
 
@@ -30,198 +31,174 @@ inline int cells_per_side(double max_fraction, std::size_t n) {
   return std::max(1, int(1.0 / d));
 }
 
+using CycleCallback = std::function<void(const LsProgress&)>;
+
 template <class Calendar>
-LsResult run_protocol(const LsParameters& p, const std::function<void(const LsProgress&)>& on_cycle) {
-  using EngineType = Engine<Calendar>;
-  const std::size_t n = p.n;
-  const double max_fraction = p.target_fraction ? *p.target_fraction : kDensestPacking;
-  const int cells = cells_per_side(max_fraction, n);
-  const double cell_width = 1.0 / cells;
-  const double target_radius = p.target_fraction ? radius_at(*p.target_fraction, n) : kNever;
+class ProtocolRun {
+ public:
+  ProtocolRun(const LsParameters& p, const CycleCallback& on_cycle);
+  void grow();
+  void equilibrate();  // after an arrest, for p.equilibrate_time
+  bool arrested() const { return arrested_; }
+  LsResult finish();   // rescale and describe
 
-  InitialState start = random_initial_state(n, p.seed);
-  EngineType engine(start.positions, start.velocities, 0.0, p.growth_rate, cells);
-  start = {};
-  if (!p.target_fraction && p.neighbour_lists_from_pressure <= 1) engine.use_neighbour_lists();
+ private:
+  static Engine<Calendar> start(const LsParameters& p, int cells);
+  std::uint64_t events_left() const;
+  void next_cycle(double mean_square_speed);
+  void report(double reduced_pressure) const;
+
+  const LsParameters& p_;
+  const CycleCallback& on_cycle_;
+  const std::size_t n_;
+  const int cells_;
+  const double target_radius_;
+  const std::uint64_t per_cycle_, event_limit_;
+  Engine<Calendar> engine_;
+  LsStatistics st_;
+  StopReason reason_ = StopReason::kEventLimit;
+  PressureWindow previous_, last_;  // the last two cycles
+  bool arrested_ = false;
+  std::uint64_t cycle_start_ = 0;   // events counted when the current cycle began
+};
+
+template <class Calendar>
+LsResult run_protocol(const LsParameters& p, const CycleCallback& on_cycle) {
+  ProtocolRun<Calendar> run(p, on_cycle);
+  run.grow();
+  if (run.arrested() && p.equilibrate_time > 0) run.equilibrate();
+  return run.finish();
+}
+
+template <class Calendar>
+Engine<Calendar> ProtocolRun<Calendar>::start(const LsParameters& p, int cells) {
+  const InitialState s = random_initial_state(p.n, p.seed);
+  return Engine<Calendar>(s.positions, s.velocities, 0.0, p.growth_rate, cells);
+}
+
+template <class Calendar>
+ProtocolRun<Calendar>::ProtocolRun(const LsParameters& p, const CycleCallback& on_cycle)
+    : p_(p), on_cycle_(on_cycle), n_(p.n),
+      cells_(cells_per_side(p.target_fraction ? *p.target_fraction : kDensestPacking, p.n)),
+      target_radius_(p.target_fraction ? radius_at(*p.target_fraction, p.n) : kNever),
+      per_cycle_(p.events_per_cycle * p.n), event_limit_(p.max_events ? *p.max_events : UINT64_MAX),
+      engine_(start(p, cells_)) {
+  if (!p.target_fraction && p.neighbour_lists_from_pressure <= 1) engine_.use_neighbour_lists();
   // The first predictions count in the first cycle, as the reference's initial checks do.
-  engine.predict_all();
+  engine_.predict_all();
+  st_.cells_per_side = cells_;
+}
 
-  LsStatistics st;
-  st.cells_per_side = cells;
-  const std::uint64_t per_cycle = p.events_per_cycle * n;
-  const std::uint64_t event_limit = p.max_events ? *p.max_events : UINT64_MAX;
-  StopReason reason = StopReason::kEventLimit;
-  PressureWindow previous, last;  // the last two cycles
-  bool arrested = false;
-  std::uint64_t cycle_start = 0;  // events counted when the current cycle began
+template <class Calendar>
+std::uint64_t ProtocolRun<Calendar>::events_left() const {
+  const std::uint64_t done = engine_.counters().events();
+  const std::uint64_t in_cycle = done - cycle_start_;
+  const std::uint64_t cycle_left = in_cycle >= per_cycle_ ? 1 : per_cycle_ - in_cycle;
+  return done >= event_limit_ ? std::uint64_t(0) : std::min(cycle_left, event_limit_ - done);
+}
 
-  auto events_left = [&]() {
-    const std::uint64_t done = engine.counters().events();
-    const std::uint64_t in_cycle = done - cycle_start;
-    const std::uint64_t cycle_left = in_cycle >= per_cycle ? 1 : per_cycle - in_cycle;
-    return done >= event_limit ? std::uint64_t(0) : std::min(cycle_left, event_limit - done);
-  };
-  auto next_cycle = [&](double mean_square_speed) {
-    engine.scale_velocities(1.0 / std::sqrt(mean_square_speed));
-    if (!engine.neighbour_lists() && !p.target_fraction && last.reduced_pressure(n) > p.neighbour_lists_from_pressure)
-      engine.use_neighbour_lists();
-    engine.predict_all();
-    cycle_start = engine.counters().events();
-    ++st.cycles;
-  };
+template <class Calendar>
+void ProtocolRun<Calendar>::next_cycle(double mean_square_speed) {
+  engine_.scale_velocities(1.0 / std::sqrt(mean_square_speed));
+  if (!engine_.neighbour_lists() && !p_.target_fraction && last_.reduced_pressure(n_) > p_.neighbour_lists_from_pressure)
+    engine_.use_neighbour_lists();
+  engine_.predict_all();
+  cycle_start_ = engine_.counters().events();
+  ++st_.cycles;
+}
 
-  // Growth.
+template <class Calendar>
+void ProtocolRun<Calendar>::report(double reduced_pressure) const {
+  if (on_cycle_)
+    on_cycle_({fraction_at(engine_.radius(), n_), reduced_pressure, engine_.counters().collisions,
+               engine_.counters().events(), st_.simulated_time});
+}
+
+template <class Calendar>
+void ProtocolRun<Calendar>::grow() {
+  const double cell_width = 1.0 / cells_;
   while (true) {
     const std::uint64_t budget = events_left();
     if (budget == 0) {
-      reason = StopReason::kEventLimit;
+      reason_ = StopReason::kEventLimit;
       break;
     }
-    const double horizon = p.target_fraction ? (target_radius - engine.radius()) / engine.growth_rate() : kNever;
-    const CycleReport rep = engine.run(budget, horizon);
-    const double v2 = engine.mean_square_speed();
-    st.simulated_time += rep.duration;
-    previous = last;
-    last.clear();
-    last.add(rep.virial, v2, rep.duration);
-    if (rep.events < per_cycle / 2) last.merge(previous);  // a short last cycle alone is a noisy window
+    const double horizon = p_.target_fraction ? (target_radius_ - engine_.radius()) / engine_.growth_rate() : kNever;
+    const CycleReport rep = engine_.run(budget, horizon);
+    const double v2 = engine_.mean_square_speed();
+    st_.simulated_time += rep.duration;
+    previous_ = last_;
+    last_.clear();
+    last_.add(rep.virial, v2, rep.duration);
+    if (rep.events < per_cycle_ / 2) last_.merge(previous_);  // a short last cycle alone is a noisy window
     if (rep.reached_horizon) {
-      engine.synchronize(target_radius);
-      arrested = true;
-      reason = StopReason::kTargetFraction;
+      engine_.synchronize(target_radius_);
+      arrested_ = true;
+      reason_ = StopReason::kTargetFraction;
     } else {
-      engine.synchronize();
+      engine_.synchronize();
     }
-    if (2.0 * engine.radius() > cell_width) throw std::logic_error("LS: a sphere outgrew its cell");
-    const double z = last.reduced_pressure(n);
-    if (on_cycle) on_cycle({fraction_at(engine.radius(), n), z, engine.counters().collisions, engine.counters().events(),
-                            st.simulated_time});
-    if (arrested) break;
+    if (2.0 * engine_.radius() > cell_width) throw std::logic_error("LS: a sphere outgrew its cell");
+    const double z = last_.reduced_pressure(n_);
+    report(z);
+    if (arrested_) break;
     if (rep.exhausted) {
-      reason = StopReason::kExhausted;
+      reason_ = StopReason::kExhausted;
       break;
     }
-    if (z > p.max_pressure) {
-      reason = StopReason::kJammed;
+    if (z > p_.max_pressure) {
+      reason_ = StopReason::kJammed;
       break;
     }
     next_cycle(v2);
   }
-  st.reduced_pressure = last.reduced_pressure(n);
-
-  // Equilibration at fixed diameter.
-  if (arrested && p.equilibrate_time > 0) {
-    engine.set_growth_rate(0.0);
-    next_cycle(engine.mean_square_speed());
-    PressureWindow window;
-    double remaining = p.equilibrate_time;
-    while (remaining > 0) {
-      const std::uint64_t budget = events_left();
-      if (budget == 0) {
-        reason = StopReason::kEventLimit;
-        break;
-      }
-      const CycleReport rep = engine.run(budget, remaining);
-      const double v2 = engine.mean_square_speed();
-      window.add(rep.virial, v2, rep.duration);
-      st.simulated_time += rep.duration;
-      st.equilibration_time += rep.duration;
-      remaining = rep.reached_horizon ? 0.0 : remaining - rep.duration;
-      engine.synchronize();
-      if (on_cycle) on_cycle({fraction_at(engine.radius(), n), window.reduced_pressure(n),
-                              engine.counters().collisions, engine.counters().events(), st.simulated_time});
-      if (rep.exhausted) break;
-      if (remaining > 0) next_cycle(v2);
-    }
-    st.equilibration_pressure = window.reduced_pressure(n);
-    st.reduced_pressure = st.equilibration_pressure;
-  }
-
-  const EngineCounters& c = engine.counters();
-  st.stop_reason = stop_reason_name(reason);
-  st.collisions = c.collisions;
-  st.transfers = c.transfers;
-  st.checks = c.orphan_checks + c.resync_checks + c.collisions;
-  st.events = c.events();
-  st.recoveries = c.recoveries;
-  st.list_rebuilds = c.list_rebuilds;
-
-  // Store at d = 1, shrinking the diameter to the closest distance if round-off left any pair closer.
-  const double sigma = 2.0 * engine.radius();
-  const double closest = engine.min_distance();
-  const double diameter = std::min(sigma, closest);
-  st.overlap_removed = 1.0 - diameter / sigma;
-  if (st.overlap_removed > kOverlapRefused)
-    throw Error("LS defect: two spheres overlap by " + format_double(st.overlap_removed) + " d (limit 1e-9)");
-  LsResult out;
-  Packing& pk = out.packing;
-  std::vector<Vec3> unit(n);
-  for (std::size_t i = 0; i < n; ++i) unit[i] = engine.position(i);
-  double side = 1.0 / diameter;
-  // Scaling rounds each coordinate: re-measure in the stored coordinates and widen the box until no pair is
-  // closer than 1 (one pass in practice; the loop makes it a guarantee).
-  for (int attempt = 0;; ++attempt) {
-    pk.positions.resize(n);
-    for (std::size_t i = 0; i < n; ++i) pk.positions[i] = wrap(unit[i] * side, side);
-    pk.box = side;
-    st.min_distance = closest_pair(pk.positions, pk.box).distance;
-    if (st.min_distance >= 1.0) break;
-    if (attempt == 8) throw std::logic_error("LS: cannot remove a rounding overlap");
-    side *= (1.0 / st.min_distance) * (1.0 + 4e-16);
-  }
-  st.packing_fraction = pk.packing_fraction();
-
-  const ContactNetwork net = contact_network(pk);
-  const RigidBackbone bb = rigid_backbone(net);
-  st.mean_contacts = net.mean_contacts();
-  st.backbone_size = bb.size;
-  st.backbone_mean_contacts = bb.mean_contacts;
-
-  pk.provenance = base_provenance("ls");
-  Attributes& pr = pk.provenance;
-  pr.set("n", static_cast<long long>(n));
-  pr.set("seed", static_cast<unsigned long long>(p.seed));
-  pr.set("growth_rate", p.growth_rate);
-  pr.set("mode", p.target_fraction ? "arrest" : "jam");
-  if (p.target_fraction) pr.set("target_fraction", *p.target_fraction);
-  pr.set("max_pressure", p.max_pressure);
-  pr.set("equilibrate_time", p.equilibrate_time);
-  pr.set("events_per_cycle", static_cast<unsigned long long>(p.events_per_cycle));
-  if (p.max_events) pr.set("max_events", static_cast<unsigned long long>(*p.max_events));
-  pr.set("initial_diameter", 0.0);
-  pr.set("cells_per_side", cells);
-  pr.set("rng", kInitialStateRng);
-  pr.set("protocol",
-         "Lubachevsky-Stillinger as in Skoge et al. 2006: unit periodic box, mass 1, radius r0 + G t, collision = "
-         "exchange of normal velocities plus a 2G kick each; <v^2> rescaled to 1 after every events_per_cycle * N "
-         "events (collisions and their partner checks, cell transfers, orphan checks); reduced pressure "
-         "1 + sum(u |x|) / (N <v^2>_end dt) per cycle; growth stopped exactly at target_fraction");
-  pr.set("units", "growth_rate and times in box side 1 and rms speed 1 units; gamma = 2 growth_rate; lengths in d");
-
-  Attributes& s = pk.summary;
-  s.set("packing_fraction", st.packing_fraction);
-  s.set("reduced_pressure", st.reduced_pressure);
-  s.set("stop_reason", st.stop_reason);
-  s.set("collisions", static_cast<unsigned long long>(st.collisions));
-  s.set("events", static_cast<unsigned long long>(st.events));
-  s.set("transfers", static_cast<unsigned long long>(st.transfers));
-  s.set("checks", static_cast<unsigned long long>(st.checks));
-  s.set("cycles", static_cast<unsigned long long>(st.cycles));
-  s.set("recoveries", static_cast<unsigned long long>(st.recoveries));
-  s.set("simulated_time", st.simulated_time);
-  s.set("equilibration_time", st.equilibration_time);
-  s.set("growth_rate", p.growth_rate);
-  s.set("gamma", 2.0 * p.growth_rate);
-  s.set("seed", static_cast<unsigned long long>(p.seed));
-  s.set("n", static_cast<long long>(n));
-  s.set("min_distance", st.min_distance);
-  s.set("overlap_removed", st.overlap_removed);
-  s.set("mean_contacts", st.mean_contacts);
-  s.set("backbone_size", static_cast<unsigned long long>(st.backbone_size));
-  s.set("backbone_mean_contacts", st.backbone_mean_contacts);
-  out.stats = st;
-  return out;
+  st_.reduced_pressure = last_.reduced_pressure(n_);
 }
 
+template <class Calendar>
+void ProtocolRun<Calendar>::equilibrate() {
+  engine_.set_growth_rate(0.0);
+  next_cycle(engine_.mean_square_speed());
+  PressureWindow window;
+  double remaining = p_.equilibrate_time;
+  while (remaining > 0) {
+    const std::uint64_t budget = events_left();
+    if (budget == 0) {
+      reason_ = StopReason::kEventLimit;
+      break;
+    }
+    const CycleReport rep = engine_.run(budget, remaining);
+    const double v2 = engine_.mean_square_speed();
+    window.add(rep.virial, v2, rep.duration);
+    st_.simulated_time += rep.duration;
+    st_.equilibration_time += rep.duration;
+    remaining = rep.reached_horizon ? 0.0 : remaining - rep.duration;
+    engine_.synchronize();
+    report(window.reduced_pressure(n_));
+    if (rep.exhausted) break;
+    if (remaining > 0) next_cycle(v2);
+  }
+  st_.equilibration_pressure = window.reduced_pressure(n_);
+  st_.reduced_pressure = st_.equilibration_pressure;
+}
+
+template <class Calendar>
+LsResult ProtocolRun<Calendar>::finish() {
+  const EngineCounters& c = engine_.counters();
+  st_.stop_reason = stop_reason_name(reason_);
+  st_.collisions = c.collisions;
+  st_.transfers = c.transfers;
+  st_.checks = c.orphan_checks + c.resync_checks + c.collisions;
+  st_.events = c.events();
+  st_.recoveries = c.recoveries;
+  st_.list_rebuilds = c.list_rebuilds;
+  std::vector<Vec3> unit(n_);
+  for (std::size_t i = 0; i < n_; ++i) unit[i] = engine_.position(i);
+  LsResult out;
+  out.packing = rescale_to_unit_diameter(unit, 2.0 * engine_.radius(), engine_.min_distance(), st_);
+  describe(p_, st_, out.packing);
+  out.stats = st_;
+  return out;
+}
 
 }  // namespace granpack::ls
