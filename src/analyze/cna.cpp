@@ -4,9 +4,9 @@
 #include <cmath>
 #include <limits>
 
-#include "analyze/cna_output.hpp"
 #include "geometry/cell_grid.hpp"
 #include "geometry/convex_hull.hpp"
+#include "util/decimal.hpp"
 #include "util/error.hpp"
 #include "util/huge_pages.hpp"
 

@@ -6,11 +6,13 @@
 #include <cstdio>
 
 #include "analyze/cna.hpp"
-#include "analyze/cna_output.hpp"
 #include "cli/commands.hpp"
 #include "granpack/version.hpp"
+#include "io/cna_file.hpp"
 #include "io/text_packing.hpp"
+#include "util/decimal.hpp"
 #include "util/error.hpp"
+#include "util/json.hpp"
 #include "util/options.hpp"
 #include "util/sha256.hpp"
 
@@ -28,6 +30,36 @@ void print_table(const CnaResult& r) {
       if (c.q_counts[q] > 0)
         std::printf("  p(%zu) = %.6f  (%lld pairs)\n", q, c.p(q), static_cast<long long>(c.q_counts[q]));
   }
+}
+
+// One cutoff as a JSON object: cutoff pairs p delta mean_neighbours min_distance grains counted_grains margin;
+// p maps each q present (as a string) to its fraction of the pairs.
+Json cna_json(const CnaCutoff& c, const CnaResult& r) {
+  Json p = Json::object();
+  for (std::size_t q = 0; q < c.q_counts.size(); ++q)
+    if (c.q_counts[q] > 0) p.set(std::to_string(q), c.p(q));
+  Json j = Json::object();
+  j.set("cutoff", c.cutoff);
+  j.set("pairs", static_cast<long long>(c.pairs));
+  j.set("p", p);
+  j.set("delta", c.delta());
+  j.set("mean_neighbours", c.mean_neighbours);
+  j.set("min_distance", r.min_distance);
+  j.set("grains", static_cast<unsigned long long>(r.grains));
+  j.set("counted_grains", static_cast<unsigned long long>(r.counted_grains));
+  j.set("margin", r.margin);
+  return j;
+}
+
+CnaFile cna_file(const CnaResult& r, const Attributes& provenance) {
+  CnaFile f;
+  f.boundary = r.periodic ? "periodic" : "bounded";
+  f.grains = r.grains;
+  f.counted_grains = r.counted_grains;
+  f.min_distance = r.min_distance;
+  for (const auto& c : r.cutoffs) f.cutoffs.push_back({c.cutoff, c.pairs, c.mean_neighbours, c.delta(), c.q_counts});
+  f.provenance = provenance;
+  return f;
 }
 
 }  // namespace
@@ -72,7 +104,7 @@ int cmd_cna(int argc, char** argv) {
     if (!packing.periodic()) prov.set("margin", margin);
     prov.set("inputs", storable_path(input) + " " + sha256_file(input));
     if (packing.provenance.has("generator")) prov.set("input_generator", packing.provenance.get_string("generator"));
-    write_cna(o.get_string("--out"), r, prov);
+    write_cna(o.get_string("--out"), cna_file(r, prov));
   }
   // Every packing's crystalline fraction at the paper's cutoff, whatever cutoffs were asked for: the claims
   // tell crystallised packings from disordered ones by it. Null where the box is too small for that cutoff.

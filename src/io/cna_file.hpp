@@ -1,6 +1,6 @@
-// The common-neighbour results as the outside world reads them: the --json object and the C.h5 file.
+// The common-neighbour result file, C.h5, written by `granpack cna` and read by the workflow.
 //
-// C.h5 (format "granpack-cna", version 1; see docs/formats.md):
+// HDF5 schema (format "granpack-cna", version 1; see docs/formats.md):
 //   /                       attrs format, format_version, granpack_version, boundary, grains, counted_grains,
 //                           min_distance (d), units
 //   /cutoffs                float64 [m], the cutoffs in the order asked (d)
@@ -10,22 +10,30 @@
 //   /provenance             attrs analysis = "cna", granpack_version, cutoffs, margin (bounded only),
 //                           inputs ("path sha256"), input_generator
 #pragma once
+#include <cstdint>
 #include <string>
+#include <vector>
 
-#include "analyze/cna.hpp"
 #include "io/attributes.hpp"
-#include "util/json.hpp"
 
 namespace granpack {
 
-// The shortest decimal (%.Ng, N <= 17) that parses back to exactly x: "1.255", not "1.2549999999999999".
-std::string shortest_decimal(double x);
+struct CnaFileCutoff {
+  double cutoff = 0;                   // d
+  std::int64_t pairs = 0;
+  double mean_neighbours = 0;
+  double delta = 0;                    // NaN when undefined
+  std::vector<std::int64_t> q_counts;  // pairs with q = 0 .. qmax common neighbours
+};
 
-// One cutoff as a JSON object: cutoff pairs p delta mean_neighbours min_distance grains counted_grains.
-// p maps each q present (as a string) to its fraction of the pairs.
-Json cna_json(const CnaCutoff& c, const CnaResult& r);
+struct CnaFile {
+  std::string boundary;  // "periodic" | "bounded"
+  std::size_t grains = 0, counted_grains = 0;
+  double min_distance = 0;  // d
+  std::vector<CnaFileCutoff> cutoffs;
+  Attributes provenance;
+};
 
-// Writes C.h5 atomically and byte-reproducibly; provenance goes to /provenance as given.
-void write_cna(const std::string& path, const CnaResult& r, const Attributes& provenance);
+void write_cna(const std::string& path, const CnaFile& f);  // atomic, byte-reproducible
 
 }  // namespace granpack
