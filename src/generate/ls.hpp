@@ -40,9 +40,8 @@ struct LsParameters {
   // Implementation choice, not protocol: predict from neighbour lists instead of the 27 cells once the
   // reduced pressure exceeds this (jamming runs only; +inf: never). Same physics, different bookkeeping.
   double neighbour_lists_from_pressure = 10;
-  // Implementation choice (ls/event_calendar.hpp, ls/calendar_queue.hpp): same event order, same bytes. The
-  // calendar queue is the default by measurement (make bench, 2026-12-18: whole jams 12-20% faster than the
-  // binary heap at N = 1e4 and 1e5).
+  // Implementation choice (ls/event_calendar.hpp): same event order, same bytes; the calendar queue is the
+  // default because it is the faster (docs/decisions-ls.md).
   LsCalendar calendar = LsCalendar::kCalendarQueue;
 };
 

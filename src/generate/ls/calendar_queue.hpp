@@ -1,6 +1,7 @@
 // A calendar queue for the LS engine's events (Brown 1988; with the current bucket kept in a small heap, as
 // in Paul's 2007 bounded priority queue for event-driven MD): O(1) per update where the binary heap pays
-// O(log N) steps, each a cache miss once the heap outgrows the cache (N >= 1e5: ~150 ns per update).
+// O(log N) steps, each a cache miss once the heap outgrows the cache. It keeps the contract of
+// event_calendar.hpp; why it is the default: docs/decisions-ls.md.
 //
 // Time is cut into buckets of width w. The entries of the current bucket (and of any earlier one) are in a
 // binary heap ordered by (time, id), exactly as BinaryHeapCalendar orders everything; later entries wait,
@@ -8,10 +9,7 @@
 // bucket(t) = floor(t / w) never decreases as t grows, so everything outside the heap is strictly later than
 // everything in it: the top is the same particle the binary heap would give, and the runs are bit-identical.
 // When the heap runs empty the next non-empty bucket is moved into it. An update is an unlink and a push
-// (one list head, a few stores), where a heap update walks O(log N) random levels. Measured (README, "Engine"):
-// twice as fast per update on recorded traces; in the engine, once a particle's state became one cache line
-// (2026-12-18), whole jams 17% faster at N = 1e4 (G = 0.0232) and 12-20% at 1e5 (G = 0.05, 500) than the
-// binary heap: the default since then (generate/ls.hpp).
+// (one list head, a few stores), where a heap update walks O(log N) random levels.
 //
 // w is tuned from the measured time between processed events (an update of the top particle counts as one),
 // a few events per bucket: at each reset from the previous cycle, and, in the first cycle, once 3n events

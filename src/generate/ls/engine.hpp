@@ -1,31 +1,22 @@
-// The event-driven core of the Lubachevsky-Stillinger generator: N equal hard spheres of radius
-// r(t) = r0 + G t in the periodic unit cube, mass 1, flying freely between collisions.
-//
-// Event structure (that of the Skoge et al. 2006 code, whose event counts define the protocol's cycle):
-//  - one pending event per particle, in a calendar keyed by particle (event_calendar.hpp, calendar_queue.hpp):
-//    a collision with a partner (mutual: the partner holds the same event), a transfer (crossing a cell face),
-//    or a check (re-predict);
-//  - predicting i scans the 27 cells around it; a candidate j is accepted only if the contact comes before j's
-//    own event, and then j's event is replaced ("stolen") and j's old partner gets a check at its old time;
-//  - after a collision both particles re-predict. The reference code re-predicts the partner through a check
-//    event at the same instant; here it is done at once (same result, no calendar round trip) but still counted
-//    as the check event it is in the reference, so that "20 N events per cycle" means the same time span.
-// Neighbour lists (optional, needs >= 3 cells per side): near jamming every particle rattles in a cage and
-// collides over and over with the same ~10 neighbours, while the 27 cells hold ~40 candidates. In this mode each
-// particle owns a bounding sphere (centre c, radius rho) that contains its core until its "exit" event (a
-// quadratic in time, since the core grows), and its list holds the particles whose bounding spheres overlap its
-// own: only those can touch it before one of the two exits. Lists are rebuilt at exits (from the 27 cells,
-// which stay current through the transfer events), so they stay symmetric and exact. The skin
-// delta = rho - r is capped at (w - 2r)/3 (w = cell width) at every rebuild, which keeps every overlapping
-// bounding sphere within the 27 cells (w >= 2r + delta_i + 2 * remaining margin of any neighbour). Exit events
-// and rebuilds are not events of the reference and are not counted in events().
-// Memory order: particles are renumbered by cell at every synchronisation (a counting sort), so the 27 cells
-// scanned by a prediction hold particles that are close in memory; the accessors below take the original
-// index. Everything else of a particle (pending event, bounding sphere, cell, original index) shares one cache
-// line, so an event reads three lines of each particle it touches (body, state, list), not six.
-// Delayed updates: a particle's position is stored at its own last-event time and extrapolated when needed;
-// synchronize() brings everyone to the present and rebases the clock to zero (done every cycle, so times stay
-// O(cycle length) and keep their precision however long the run).
+// The scheduler of the Lubachevsky-Stillinger generator: N equal hard spheres of radius r(t) = r0 + G t in
+// the periodic unit cube, mass 1, flying freely between collisions, with the event structure of the Skoge et
+// al. 2006 code, whose event counts define the protocol's cycle. Its parts live apart: the candidates of a
+// prediction come from the 27 cells (geometry/cell_list.hpp) or, near jamming, from the bounding-sphere lists
+// (neighbour_lists.hpp); pair_prediction.hpp times a contact, collision_law.hpp resolves it, the periodic
+// boundary is geometry/periodic_image.hpp, and the calendar (event_calendar.hpp) orders the events.
+//  - One pending event per particle: a collision with a partner (mutual: the partner holds the same event), a
+//    transfer (crossing a cell face), a check (re-predict) or, with lists, an exit (rebuild the list).
+//  - A candidate j is accepted only if the contact comes before j's own event; then j's event is replaced
+//    ("stolen") and j's old partner gets a check at its old time.
+//  - After a collision both particles re-predict at once; the partner's re-prediction is still counted as the
+//    check event it is in the reference, so that "20 N events per cycle" spans the same time. Exits and list
+//    rebuilds are not events of the reference and are not counted.
+//  - Delayed updates: a position is stored at its particle's last event and extrapolated on demand;
+//    synchronize() brings everyone to the present and rebases the clock to zero (every cycle, so that times
+//    keep their digits however long the run).
+//  - Memory order: particles are renumbered by cell at every synchronisation, so a prediction's 27 cells hold
+//    particles close in memory; the accessors below take the original index. All of a particle but its motion
+//    shares one cache line (ParticleState). Why each of these, measured: docs/decisions-ls.md.
 //
 // Counted events (the reference's neventstot): collisions, the partner's check after each collision,
 // transfers, checks of orphaned partners; plus N checks after every synchronisation (the re-prediction).
@@ -152,7 +143,7 @@ class Engine {
   void process_transfer(std::uint32_t i);
 
   // The per-particle arrays are read at random: on huge pages (util/huge_pages.hpp). ParticleState is one
-  // line (see the header comment); at N = 1e5 this made G = 0.05 jams ~10% faster, same bytes.
+  // line, so an event reads three lines of each particle it touches (body, state, list), not six.
   struct alignas(64) ParticleState {
     BoundingSphere sphere;              // with neighbour lists
     PendingEvent event;

@@ -64,8 +64,8 @@ void Engine<Calendar>::reorder_by_cell() {
   for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
   std::vector<std::uint32_t> order(n);  // new index -> old index
   for (std::uint32_t i = 0; i < n; ++i) order[start[state_[i].cell]++] = i;
-  // Fresh arrays every cycle, by measurement (N = 1e5, G = 0.05 jams): buffers kept between cycles gave
-  // 92-97 s against 80-88 s, and blocks mapped and unmapped with mmap 100 s (fresh pages are not all huge).
+  // Fresh arrays every cycle: buffers kept between cycles, or mapped with mmap, were slower
+  // (docs/decisions-ls.md).
   HugePageVector<Body> body(n);
   HugePageVector<ParticleState> state(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -136,9 +136,8 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   bi.position_at(t0, xi);
   // Collisions with the particles of the 27 neighbour cells (and their images). Three passes, so that the
   // memory latency is paid once per pass rather than once per candidate (at N = 1e5 the bodies do not fit in
-  // cache, and a serial miss per candidate made this loop 3x slower per event than at 1e4): find the 27 cells
-  // and prefetch their slots; gather the candidates and prefetch their bodies; then test them, in the same
-  // order as a plain triple loop would (same arithmetic, same result).
+  // cache): find the 27 cells and prefetch their slots; gather the candidates and prefetch their bodies; then
+  // test them, in the order of the cell walk (same arithmetic, same result).
   std::uint32_t cell[27];
   std::uint8_t cell_image[27];
   int q = 0;

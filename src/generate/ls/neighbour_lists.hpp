@@ -1,9 +1,10 @@
 // The LS engine's neighbour lists (bounding spheres; used near jamming, where every sphere rattles in a cage
 // of the same ~10 neighbours while the 27 cells hold ~40 candidates). Each particle owns a bounding sphere
 // that contains its core until its exit event; its list holds the particles whose bounding spheres overlap its
-// own, the only ones that can touch it before one of the two exits. Lists are symmetric: a pair is linked and
-// unlinked in both. This file holds the sphere geometry and the list store; the engine fills the lists from
-// its cells.
+// own, the only ones that can touch it before one of the two exits. Lists are symmetric (a pair is linked and
+// unlinked in both) and exact: they are rebuilt at exits from the 27 cells, and the skin rho - r is capped at
+// (w - 2r)/3 (w: cell width) at every rebuild, which keeps every overlapping sphere within the 27 cells. This
+// file holds the sphere geometry and the list store; the engine fills the lists from its cells.
 #pragma once
 #include <algorithm>
 #include <cmath>
