@@ -8,6 +8,7 @@
 
 #include "generate/ls/collision_law.hpp"
 #include "generate/ls/pair_prediction.hpp"
+#include "geometry/box.hpp"
 
 namespace granpack::ls {
 
@@ -470,14 +471,7 @@ Vec3 Engine<Calendar>::position(std::size_t i) const {
   const Body& b = body_[slot_[i]];
   double at[3];
   b.position_at(now_, at);
-  Vec3 x;
-  for (int k = 0; k < 3; ++k) {
-    double y = at[k];
-    y -= std::floor(y);
-    if (y >= 1.0) y = 0.0;
-    x[k] = y;
-  }
-  return x;
+  return {wrap_coordinate(at[0], 1.0), wrap_coordinate(at[1], 1.0), wrap_coordinate(at[2], 1.0)};
 }
 
 template <class Calendar>
