@@ -1,31 +1,22 @@
-// The event-driven core of the Lubachevsky-Stillinger generator: N equal hard spheres of radius
-// r(t) = r0 + G t in the periodic unit cube, mass 1, flying freely between collisions.
-//
-// Event structure (that of the Skoge et al. 2006 code, whose event counts define the protocol's cycle):
-//  - one pending event per particle, in a calendar keyed by particle (event_calendar.hpp, calendar_queue.hpp):
-//    a collision with a partner (mutual: the partner holds the same event), a transfer (crossing a cell face),
-//    or a check (re-predict);
-//  - predicting i scans the 27 cells around it; a candidate j is accepted only if the contact comes before j's
-//    own event, and then j's event is replaced ("stolen") and j's old partner gets a check at its old time;
-//  - after a collision both particles re-predict. The reference code re-predicts the partner through a check
-//    event at the same instant; here it is done at once (same result, no calendar round trip) but still counted
-//    as the check event it is in the reference, so that "20 N events per cycle" means the same time span.
-// Neighbour lists (optional, needs >= 3 cells per side): near jamming every particle rattles in a cage and
-// collides over and over with the same ~10 neighbours, while the 27 cells hold ~40 candidates. In this mode each
-// particle owns a bounding sphere (centre c, radius rho) that contains its core until its "exit" event (a
-// quadratic in time, since the core grows), and its list holds the particles whose bounding spheres overlap its
-// own: only those can touch it before one of the two exits. Lists are rebuilt at exits (from the 27 cells,
-// which stay current through the transfer events), so they stay symmetric and exact. The skin
-// delta = rho - r is capped at (w - 2r)/3 (w = cell width) at every rebuild, which keeps every overlapping
-// bounding sphere within the 27 cells (w >= 2r + delta_i + 2 * remaining margin of any neighbour). Exit events
-// and rebuilds are not events of the reference and are not counted in events().
-// Memory order: particles are renumbered by cell at every synchronisation (a counting sort), so the 27 cells
-// scanned by a prediction hold particles that are close in memory; the accessors below take the original
-// index. Everything else of a particle (pending event, bounding sphere, cell, original index) shares one cache
-// line, so an event reads three lines of each particle it touches (body, state, list), not six.
-// Delayed updates: a particle's position is stored at its own last-event time and extrapolated when needed;
-// synchronize() brings everyone to the present and rebases the clock to zero (done every cycle, so times stay
-// O(cycle length) and keep their precision however long the run).
+// The scheduler of the Lubachevsky-Stillinger generator: N equal hard spheres of radius r(t) = r0 + G t in
+// the periodic unit cube, mass 1, flying freely between collisions, with the event structure of the Skoge et
+// al. 2006 code, whose event counts define the protocol's cycle. Its parts live apart: the candidates of a
+// prediction come from the 27 cells (geometry/cell_list.hpp) or, near jamming, from the bounding-sphere lists
+// (neighbour_lists.hpp); pair_prediction.hpp times a contact, collision_law.hpp resolves it, the periodic
+// boundary is geometry/periodic_image.hpp, and the calendar (event_calendar.hpp) orders the events.
+//  - One pending event per particle: a collision with a partner (mutual: the partner holds the same event), a
+//    transfer (crossing a cell face), a check (re-predict) or, with lists, an exit (rebuild the list).
+//  - A candidate j is accepted only if the contact comes before j's own event; then j's event is replaced
+//    ("stolen") and j's old partner gets a check at its old time.
+//  - After a collision both particles re-predict at once; the partner's re-prediction is still counted as the
+//    check event it is in the reference, so that "20 N events per cycle" spans the same time. Exits and list
+//    rebuilds are not events of the reference and are not counted.
+//  - Delayed updates: a position is stored at its particle's last event and extrapolated on demand;
+//    synchronize() brings everyone to the present and rebases the clock to zero (every cycle, so that times
+//    keep their digits however long the run).
+//  - Memory order: particles are renumbered by cell at every synchronisation, so a prediction's 27 cells hold
+//    particles close in memory; the accessors below take the original index. All of a particle but its motion
+//    shares one cache line (ParticleState). Why each of these, measured: docs/decisions-ls.md.
 //
 // Counted events (the reference's neventstot): collisions, the partner's check after each collision,
 // transfers, checks of orphaned partners; plus N checks after every synchronisation (the re-prediction).
@@ -34,8 +25,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "generate/ls/cell_list.hpp"
 #include "generate/ls/event_calendar.hpp"
+#include "generate/ls/neighbour_lists.hpp"
+#include "geometry/cell_list.hpp"
 #include "geometry/vec3.hpp"
 #include "util/huge_pages.hpp"
 
@@ -46,14 +38,16 @@ struct alignas(64) Body {
   double t;           // local time of the last update
   double v[3];        // velocity
   double event_time;  // this particle's pending event (copy of the calendar's key, read by neighbours)
+  // The position at time `now` (unwrapped): stored at the particle's last event, extrapolated on demand.
+  void position_at(double now, double out[3]) const {
+    const double dt = now - t;  // written out, not as a loop: GCC -O2 keeps a 3-trip loop rolled
+    out[0] = x[0] + v[0] * dt;
+    out[1] = x[1] + v[1] * dt;
+    out[2] = x[2] + v[2] * dt;
+  }
 };
 
 enum class EventKind : std::uint8_t { kNone, kCollision, kTransfer, kCheck, kExit };
-
-struct BoundingSphere {
-  double c[3];  // centre, in the frame of the particle's position
-  double rho;   // radius (box units)
-};
 
 struct PendingEvent {
   std::uint32_t partner;  // collision partner
@@ -112,7 +106,7 @@ class Engine {
   // Switches the prediction to neighbour lists (after synchronize(), before predict_all()); false if the box
   // has fewer than 3 cells per side or the cells leave no room for a skin.
   bool use_neighbour_lists();
-  bool neighbour_lists() const { return lists_; }
+  bool neighbour_lists() const { return use_lists_; }
   void predict_all();
 
   double mean_square_speed() const;  // <v^2>
@@ -132,7 +126,7 @@ class Engine {
  private:
   void reorder_by_cell();
   void advance(std::uint32_t i);
-  void predict(std::uint32_t i) { lists_ ? predict_listed(i) : predict_cells(i); }
+  void predict(std::uint32_t i) { use_lists_ ? predict_listed(i) : predict_cells(i); }
   void predict_cells(std::uint32_t i);
   // Memory-latency hiding (no effect on results): ask for the lines a prediction of i will read, or for the
   // bodies of i's listed neighbours, before they are needed. At N >= 1e5 the state does not fit in cache.
@@ -140,25 +134,20 @@ class Engine {
   void prefetch_neighbours(std::uint32_t i) const;
   void predict_listed(std::uint32_t i);
   double transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const;
-  double exit_time(std::uint32_t i, const double xi[3]) const;
   bool face_before(std::uint32_t i, const double xi[3], double tau) const;
-  bool exit_before(std::uint32_t i, const double xi[3], double tau) const;
   void steal(std::uint32_t i, std::uint32_t j, double t, std::uint8_t image);
   double skin() const;
   void rebuild_list(std::uint32_t i);
-  void list_add(std::uint32_t i, std::uint32_t j);
-  void list_remove(std::uint32_t i, std::uint32_t j);
-  void grow_lists();
   void schedule(std::uint32_t i, double t, EventKind kind, std::uint32_t partner, std::uint8_t code);
   void process_collision(std::uint32_t i, CycleReport& report);
   void process_transfer(std::uint32_t i);
 
   // The per-particle arrays are read at random: on huge pages (util/huge_pages.hpp). ParticleState is one
-  // line (see the header comment); at N = 1e5 this made G = 0.05 jams ~10% faster, same bytes.
+  // line, so an event reads three lines of each particle it touches (body, state, list), not six.
   struct alignas(64) ParticleState {
     BoundingSphere sphere;              // with neighbour lists
     PendingEvent event;
-    std::array<std::int16_t, 3> coord;  // cell coordinates
+    CellList::Coord coord;              // cell coordinates
     std::uint32_t cell;                 // flat cell index
     std::uint32_t original;             // internal index -> original index
   };
@@ -168,22 +157,14 @@ class Engine {
   HugePageVector<std::uint32_t> slot_;  // original index -> internal index
   CellList cells_;
   Calendar calendar_;
-  bool lists_ = false;
+  bool use_lists_ = false;
   // predict_cells' gathered candidates (27 cells' worth; grows with the cell capacity).
   struct Candidate {
     std::uint32_t j;
     std::uint8_t image;
   };
   std::vector<Candidate> candidates_;
-  // Particle i's list: list_of(i)[0] = count, then the neighbours; list_stride_ words per particle, a multiple
-  // of one cache line (16 words), so a list of up to 15 neighbours is a single line.
-  struct alignas(64) ListLine {
-    std::uint32_t word[16];
-  };
-  std::uint32_t list_stride_ = 16;
-  HugePageVector<ListLine> list_;
-  std::uint32_t* list_of(std::uint32_t i) { return list_[0].word + std::size_t(i) * list_stride_; }
-  const std::uint32_t* list_of(std::uint32_t i) const { return list_[0].word + std::size_t(i) * list_stride_; }
+  NeighbourLists lists_;
   double now_ = 0, r0_ = 0, growth_rate_ = 0;
   EngineCounters counters_;
 };

@@ -8,17 +8,9 @@
 
 #include "generate/ls/collision_law.hpp"
 #include "generate/ls/pair_prediction.hpp"
+#include "geometry/box.hpp"
 
 namespace granpack::ls {
-
-// Image codes: (mx + 1) + 3 (my + 1) + 9 (mz + 1) for offsets m in {-1, 0, 1}^3 box sides.
-constexpr std::uint8_t image_code(int mx, int my, int mz) { return std::uint8_t((mx + 1) + 3 * (my + 1) + 9 * (mz + 1)); }
-inline void image_offset(std::uint8_t code, double m[3]) {
-  m[0] = double(code % 3) - 1.0;
-  m[1] = double((code / 3) % 3) - 1.0;
-  m[2] = double(code / 9) - 1.0;
-}
-constexpr std::uint8_t opposite_image(std::uint8_t code) { return std::uint8_t(26 - code); }
 
 // True when the contact time of a closing pair (b < 0, a > 0, c > 0) is certainly not below `limit`, without
 // the square root: the root c / (sqrt(b^2 - ac) - b) exceeds c / (2|b|) when ac > 0. Most candidates of a
@@ -73,8 +65,8 @@ void Engine<Calendar>::reorder_by_cell() {
   for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
   std::vector<std::uint32_t> order(n);  // new index -> old index
   for (std::uint32_t i = 0; i < n; ++i) order[start[state_[i].cell]++] = i;
-  // Fresh arrays every cycle, by measurement (N = 1e5, G = 0.05 jams): buffers kept between cycles gave
-  // 92-97 s against 80-88 s, and blocks mapped and unmapped with mmap 100 s (fresh pages are not all huge).
+  // Fresh arrays every cycle: buffers kept between cycles, or mapped with mmap, were slower
+  // (docs/decisions-ls.md).
   HugePageVector<Body> body(n);
   HugePageVector<ParticleState> state(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -82,18 +74,7 @@ void Engine<Calendar>::reorder_by_cell() {
     state[k] = state_[order[k]];
     slot_[state[k].original] = std::uint32_t(k);
   }
-  if (lists_) {
-    std::vector<std::uint32_t> renumber(n);
-    for (std::uint32_t k = 0; k < n; ++k) renumber[order[k]] = k;
-    HugePageVector<ListLine> lines(list_.size());
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t* from = list_of(order[k]);
-      std::uint32_t* to = lines[0].word + k * list_stride_;
-      to[0] = from[0];
-      for (std::uint32_t q = 1; q <= from[0]; ++q) to[q] = renumber[from[q]];
-    }
-    list_.swap(lines);
-  }
+  if (use_lists_) lists_.renumber(order);
   body_.swap(body);
   state_.swap(state);
   cells_.clear();
@@ -103,8 +84,7 @@ void Engine<Calendar>::reorder_by_cell() {
 template <class Calendar>
 void Engine<Calendar>::advance(std::uint32_t i) {
   Body& b = body_[i];
-  const double dt = now_ - b.t;
-  for (int k = 0; k < 3; ++k) b.x[k] += b.v[k] * dt;
+  b.position_at(now_, b.x);
   b.t = now_;
 }
 
@@ -153,36 +133,20 @@ template <class Calendar>
 void Engine<Calendar>::predict_cells(std::uint32_t i) {
   const Body& bi = body_[i];
   const double t0 = now_;
-  const double dti = t0 - bi.t;
-  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
-  const int n = cells_.per_side();
-  const auto& ci = state_[i].coord;
-
+  double xi[3];
+  bi.position_at(t0, xi);
   // Collisions with the particles of the 27 neighbour cells (and their images). Three passes, so that the
   // memory latency is paid once per pass rather than once per candidate (at N = 1e5 the bodies do not fit in
-  // cache, and a serial miss per candidate made this loop 3x slower per event than at 1e4): find the 27 cells
-  // and prefetch their slots; gather the candidates and prefetch their bodies; then test them, in the same
-  // order as a plain triple loop would (same arithmetic, same result).
+  // cache): find the 27 cells and prefetch their slots; gather the candidates and prefetch their bodies; then
+  // test them, in the order of the cell walk (same arithmetic, same result).
   std::uint32_t cell[27];
   std::uint8_t cell_image[27];
-  for (int dz = -1, q = 0; dz <= 1; ++dz) {
-    int cz = ci[2] + dz;
-    const int mz = cz < 0 ? -1 : (cz >= n ? 1 : 0);
-    cz -= mz * n;
-    for (int dy = -1; dy <= 1; ++dy) {
-      int cy = ci[1] + dy;
-      const int my = cy < 0 ? -1 : (cy >= n ? 1 : 0);
-      cy -= my * n;
-      for (int dx = -1; dx <= 1; ++dx, ++q) {
-        int cx = ci[0] + dx;
-        const int mx = cx < 0 ? -1 : (cx >= n ? 1 : 0);
-        cx -= mx * n;
-        cell[q] = cells_.index(cx, cy, cz);
-        cell_image[q] = image_code(mx, my, mz);
-        cells_.prefetch(cell[q]);
-      }
-    }
-  }
+  int q = 0;
+  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t c, std::uint8_t image) {
+    cell[q] = c;
+    cell_image[q++] = image;
+    cells_.prefetch(c);
+  });
   if (candidates_.size() < 27 * std::size_t(cells_.capacity())) candidates_.resize(27 * std::size_t(cells_.capacity()));
   Candidate* cand = candidates_.data();
   std::uint32_t m = 0;
@@ -207,9 +171,9 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
     double off[3];
     image_offset(cand[s].image, off);
     const Body& bj = body_[j];
-    const double dtj = t0 - bj.t;
-    const double r[3] = {xi[0] - (bj.x[0] + bj.v[0] * dtj + off[0]), xi[1] - (bj.x[1] + bj.v[1] * dtj + off[1]),
-                         xi[2] - (bj.x[2] + bj.v[2] * dtj + off[2])};
+    double xj[3];
+    bj.position_at(t0, xj);
+    const double r[3] = {xi[0] - (xj[0] + off[0]), xi[1] - (xj[1] + off[1]), xi[2] - (xj[2] + off[2])};
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;
@@ -242,84 +206,40 @@ bool Engine<Calendar>::face_before(std::uint32_t i, const double xi[3], double t
 }
 
 template <class Calendar>
-bool Engine<Calendar>::exit_before(std::uint32_t i, const double xi[3], double tau) const {
-  // f(t) = |D + v t|^2 - (M - G t)^2 is negative at 0; if it is convex (|v| >= G) and still clearly negative
-  // at tau with margin left, the core stays inside on [0, tau]. Otherwise the exact time decides.
-  const Body& b = body_[i];
-  const BoundingSphere& s = state_[i].sphere;
-  const double g = growth_rate_;
-  const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
-  const double left = s.rho - radius() - g * tau;
-  if (!(a >= 0) || !(left > 0)) return true;
-  double d2 = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double d = xi[k] - s.c[k] + b.v[k] * tau;
-    d2 += d * d;
-  }
-  return !(d2 < left * left * (1.0 - 1e-9));
-}
-
-// The nearest periodic image of a coordinate difference (valid for |d| < 1/2 after unwrapping by one box,
-// which holds for listed pairs: positions stay in [0, 1) up to round-off and pairs are closer than a cell).
-inline double nearest(double d) { return d > 0.5 ? d - 1.0 : (d < -0.5 ? d + 1.0 : d); }
-inline int image_of(double d) { return d > 0.5 ? 1 : (d < -0.5 ? -1 : 0); }
-
-template <class Calendar>
-double Engine<Calendar>::exit_time(std::uint32_t i, const double xi[3]) const {
-  // The core (centre x(t), radius r(t)) leaves the bounding sphere when |x - c| = rho - r(t): with
-  // D = x - c, M = rho - r now, |D + v tau| = M - G tau, a quadratic with f(0) = |D|^2 - M^2 <= 0.
-  const Body& b = body_[i];
-  const BoundingSphere& s = state_[i].sphere;
-  const double g = growth_rate_;
-  const double d[3] = {xi[0] - s.c[0], xi[1] - s.c[1], xi[2] - s.c[2]};
-  const double m = s.rho - radius();
-  const double a = b.v[0] * b.v[0] + b.v[1] * b.v[1] + b.v[2] * b.v[2] - g * g;
-  const double q = d[0] * b.v[0] + d[1] * b.v[1] + d[2] * b.v[2] + m * g;
-  const double c = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - m * m;
-  if (!(m > 0) || c >= 0) return now_;  // at the boundary already: rebuild now
-  double tau;
-  if (q > 0) tau = -c / (q + std::sqrt(std::max(0.0, q * q - a * c)));
-  else if (a > 0) tau = (std::sqrt(q * q - a * c) - q) / a;
-  else tau = g > 0 ? m / g : kNever;
-  if (g > 0 && tau > m / g) tau = m / g;  // the skin is used up by growth alone by then
-  return now_ + tau * (1.0 - 1e-9);      // a hair early: an early rebuild is harmless, a late one is not
-}
-
-template <class Calendar>
 void Engine<Calendar>::prefetch_for_prediction(std::uint32_t i) const {
   __builtin_prefetch(&body_[i]);
   __builtin_prefetch(&state_[i]);
-  if (lists_) __builtin_prefetch(list_of(i));
+  if (use_lists_) lists_.prefetch(i);
 }
 
 template <class Calendar>
 void Engine<Calendar>::prefetch_neighbours(std::uint32_t i) const {
-  const std::uint32_t* list = list_of(i);
-  for (std::uint32_t s = 1; s <= list[0]; ++s) __builtin_prefetch(&body_[list[s]]);
+  const std::uint32_t* list = lists_.members(i);
+  for (std::uint32_t s = 0, count = lists_.count(i); s < count; ++s) __builtin_prefetch(&body_[list[s]]);
 }
 
 template <class Calendar>
 void Engine<Calendar>::predict_listed(std::uint32_t i) {
   const Body& bi = body_[i];
   const double t0 = now_;
-  const double dti = t0 - bi.t;
-  const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
+  double xi[3];
+  bi.position_at(t0, xi);
   const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
   const double rate = 2.0 * growth_rate_;
   double best = kNever;
   std::uint32_t partner = 0;
   std::uint8_t image = 0;
   bool found = false;
-  const std::uint32_t* list = list_of(i) + 1;
-  const std::uint32_t count = list[-1];
+  const std::uint32_t* list = lists_.members(i);
+  const std::uint32_t count = lists_.count(i);
   // The neighbours' lines are the latency of this loop: ask for all of them at once.
   for (std::uint32_t s = 0; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
   for (std::uint32_t s = 0; s < count; ++s) {
     const std::uint32_t j = list[s];
     const Body& bj = body_[j];
-    const double dtj = t0 - bj.t;
-    const double r[3] = {nearest(xi[0] - (bj.x[0] + bj.v[0] * dtj)), nearest(xi[1] - (bj.x[1] + bj.v[1] * dtj)),
-                         nearest(xi[2] - (bj.x[2] + bj.v[2] * dtj))};
+    double xj[3];
+    bj.position_at(t0, xj);
+    const double r[3] = {nearest_image(xi[0] - xj[0]), nearest_image(xi[1] - xj[1]), nearest_image(xi[2] - xj[2])};
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;
@@ -331,15 +251,19 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   // Transfer and exit, computed exactly only if they may come before the collision found.
   std::uint8_t face = 0;
   const double transfer = found && !face_before(i, xi, best - t0) ? kNever : transfer_time(i, xi, face);
-  const double exit = found && !exit_before(i, xi, best - t0) ? kNever : exit_time(i, xi);
+  const BoundingSphere& sphere = state_[i].sphere;
+  const double exit = found && !exit_within(xi, bi.v, radius(), growth_rate_, sphere, best - t0)
+                          ? kNever
+                          : now_ + exit_delay(xi, bi.v, radius(), growth_rate_, sphere);
   if (found && !(best < transfer && best < exit)) found = false;
   if (found) {
     // The image that brings the partner next to i, for process_collision.
     const Body& bj = body_[partner];
-    const double dtj = t0 - bj.t;
-    double m[3];
-    for (int k = 0; k < 3; ++k) m[k] = image_of(xi[k] - (bj.x[k] + bj.v[k] * dtj));
-    image = image_code(int(m[0]), int(m[1]), int(m[2]));
+    double xj[3];
+    bj.position_at(t0, xj);
+    int m[3];
+    for (int k = 0; k < 3; ++k) m[k] = image_shift(xi[k] - xj[k]);
+    image = image_code(m[0], m[1], m[2]);
     steal(i, partner, best, image);
   } else if (exit < transfer) {
     schedule(i, exit, EventKind::kExit, 0, 0);
@@ -356,71 +280,19 @@ double Engine<Calendar>::skin() const {
 }
 
 template <class Calendar>
-void Engine<Calendar>::grow_lists() {
-  const std::uint32_t bigger = list_stride_ * 2;
-  HugePageVector<ListLine> lines(body_.size() * bigger / 16);
-  for (std::uint32_t i = 0; i < body_.size(); ++i) {
-    const std::uint32_t* from = list_of(i);
-    std::uint32_t* to = lines[0].word + std::size_t(i) * bigger;
-    for (std::uint32_t q = 0; q <= from[0]; ++q) to[q] = from[q];
-  }
-  list_.swap(lines);
-  list_stride_ = bigger;
-}
-
-template <class Calendar>
-void Engine<Calendar>::list_add(std::uint32_t i, std::uint32_t j) {
-  if (list_of(i)[0] == list_stride_ - 1) grow_lists();
-  std::uint32_t* l = list_of(i);
-  l[++l[0]] = j;
-}
-
-template <class Calendar>
-void Engine<Calendar>::list_remove(std::uint32_t i, std::uint32_t j) {
-  std::uint32_t* l = list_of(i);
-  const std::uint32_t count = l[0];
-  for (std::uint32_t k = 1; k <= count; ++k)
-    if (l[k] == j) {
-      l[k] = l[count];
-      --l[0];
-      return;
-    }
-  throw std::logic_error("Engine: neighbour lists out of sync");
-}
-
-template <class Calendar>
 void Engine<Calendar>::rebuild_list(std::uint32_t i) {
-  std::uint32_t* old = list_of(i);
-  for (std::uint32_t k = 1; k <= old[0]; ++k) list_remove(old[k], i);
-  old[0] = 0;
+  lists_.unlink_all(i);
   advance(i);
   BoundingSphere& si = state_[i].sphere;
   for (int k = 0; k < 3; ++k) si.c[k] = body_[i].x[k];
   si.rho = radius() + skin();
-  const int n = cells_.per_side();
-  const auto& ci = state_[i].coord;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const std::uint32_t cell =
-            cells_.index((ci[0] + dx + n) % n, (ci[1] + dy + n) % n, (ci[2] + dz + n) % n);
-        const std::uint32_t* members = cells_.members(cell);
-        for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
-          const std::uint32_t j = members[s];
-          if (j == i) continue;
-          const BoundingSphere& sj = state_[j].sphere;
-          double d2 = 0;
-          for (int k = 0; k < 3; ++k) {
-            const double d = nearest(si.c[k] - sj.c[k]);
-            d2 += d * d;
-          }
-          const double reach = (si.rho + sj.rho) * (1.0 + 1e-12);
-          if (d2 < reach * reach) {
-            list_add(i, j);
-            list_add(j, i);
-          }
-        }
-      }
+  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t) {
+    const std::uint32_t* members = cells_.members(cell);
+    for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+      const std::uint32_t j = members[s];
+      if (j != i && spheres_overlap(si, state_[j].sphere)) lists_.link(i, j);
+    }
+  });
   ++counters_.list_rebuilds;
 }
 
@@ -428,40 +300,24 @@ template <class Calendar>
 bool Engine<Calendar>::use_neighbour_lists() {
   if (cells_.per_side() < 3 || !(skin() > 1e-3 * cells_.width())) return false;
   const std::size_t n = body_.size();
-  list_.assign(n * list_stride_ / 16, ListLine{});
+  lists_.assign(n);
   const double rho = radius() + skin();
   for (std::uint32_t i = 0; i < n; ++i) {
     advance(i);
     for (int k = 0; k < 3; ++k) state_[i].sphere.c[k] = body_[i].x[k];
     state_[i].sphere.rho = rho;
   }
-  // Every pair once (j > i): each cell pair within reach is met once per image, and with >= 3 cells per side
-  // the nearest image is the only one within reach.
-  const int nc = cells_.per_side();
+  // Every pair once (j > i): with >= 3 cells per side each cell pair is met once, and the nearest image is
+  // the only one within reach.
   for (std::uint32_t i = 0; i < n; ++i) {
-    const auto& ci = state_[i].coord;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const std::uint32_t cell =
-              cells_.index((ci[0] + dx + nc) % nc, (ci[1] + dy + nc) % nc, (ci[2] + dz + nc) % nc);
-          for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
-            const std::uint32_t j = cells_.members(cell)[s];
-            if (j <= i) continue;
-            double d2 = 0;
-            for (int k = 0; k < 3; ++k) {
-              const double d = nearest(state_[i].sphere.c[k] - state_[j].sphere.c[k]);
-              d2 += d * d;
-            }
-            const double reach = 2.0 * rho * (1.0 + 1e-12);
-            if (d2 < reach * reach) {
-              list_add(i, j);
-              list_add(j, i);
-            }
-          }
-        }
+    cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t) {
+      for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+        const std::uint32_t j = cells_.members(cell)[s];
+        if (j > i && spheres_overlap(state_[i].sphere, state_[j].sphere)) lists_.link(i, j);
+      }
+    });
   }
-  lists_ = true;
+  use_lists_ = true;
   return true;
 }
 
@@ -499,7 +355,7 @@ void Engine<Calendar>::process_collision(std::uint32_t i, CycleReport& report) {
   // The partner's pending event is now a check at this instant (so i cannot pick it again now); both
   // re-predict, i first, as in the reference.
   state_[j].event.kind = EventKind::kCheck;
-  if (lists_) prefetch_neighbours(j);  // j's list line was asked for on entry; its neighbours load meanwhile
+  if (use_lists_) prefetch_neighbours(j);  // j's list line was asked for on entry; its neighbours load meanwhile
   predict(i);
   predict(j);
 }
@@ -509,16 +365,14 @@ void Engine<Calendar>::process_transfer(std::uint32_t i) {
   advance(i);
   const int axis = state_[i].event.code / 2;
   const bool up = state_[i].event.code % 2 == 1;
-  const int n = cells_.per_side();
-  int c = state_[i].coord[axis] + (up ? 1 : -1);
-  if (c == n || c < 0) {
-    const double shift = c == n ? -1.0 : 1.0;
-    c = c == n ? 0 : n - 1;
+  const WrappedCell c = wrap_cell(state_[i].coord[axis] + (up ? 1 : -1), cells_.per_side());
+  if (c.image != 0) {  // across the box: the particle moves to the image inside it
+    const double shift = -double(c.image);
     body_[i].x[axis] += shift;
-    if (lists_) state_[i].sphere.c[axis] += shift;
+    if (use_lists_) state_[i].sphere.c[axis] += shift;
   }
   cells_.remove(i, state_[i].cell);
-  state_[i].coord[axis] = std::int16_t(c);
+  state_[i].coord[axis] = std::int16_t(c.cell);
   state_[i].cell = cells_.index(state_[i].coord[0], state_[i].coord[1], state_[i].coord[2]);
   cells_.insert(i, state_[i].cell);
   ++counters_.transfers;
@@ -615,48 +469,35 @@ Vec3 Engine<Calendar>::momentum() const {
 template <class Calendar>
 Vec3 Engine<Calendar>::position(std::size_t i) const {
   const Body& b = body_[slot_[i]];
-  Vec3 x;
-  for (int k = 0; k < 3; ++k) {
-    double y = b.x[k] + b.v[k] * (now_ - b.t);
-    y -= std::floor(y);
-    if (y >= 1.0) y = 0.0;
-    x[k] = y;
-  }
-  return x;
+  double at[3];
+  b.position_at(now_, at);
+  return {wrap_coordinate(at[0], 1.0), wrap_coordinate(at[1], 1.0), wrap_coordinate(at[2], 1.0)};
 }
 
 template <class Calendar>
 double Engine<Calendar>::min_distance() const {
-  const int n = cells_.per_side();
   double best2 = kNever;
   for (std::uint32_t i = 0; i < body_.size(); ++i) {
     const Body& bi = body_[i];
-    const double dti = now_ - bi.t;
-    const double xi[3] = {bi.x[0] + bi.v[0] * dti, bi.x[1] + bi.v[1] * dti, bi.x[2] + bi.v[2] * dti};
-    const auto& ci = state_[i].coord;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          int c[3] = {ci[0] + dx, ci[1] + dy, ci[2] + dz};
-          double m[3];
-          for (int k = 0; k < 3; ++k) {
-            m[k] = c[k] < 0 ? -1.0 : (c[k] >= n ? 1.0 : 0.0);
-            c[k] -= int(m[k]) * n;
-          }
-          const std::uint32_t cell = cells_.index(c[0], c[1], c[2]);
-          for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
-            const std::uint32_t j = cells_.members(cell)[s];
-            if (j == i) continue;
-            const Body& bj = body_[j];
-            const double dtj = now_ - bj.t;
-            double d2 = 0;
-            for (int k = 0; k < 3; ++k) {
-              const double d = xi[k] - (bj.x[k] + bj.v[k] * dtj + m[k]);
-              d2 += d * d;
-            }
-            if (d2 < best2) best2 = d2;
-          }
+    double xi[3];
+    bi.position_at(now_, xi);
+    cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t image) {
+      double m[3];
+      image_offset(image, m);
+      for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
+        const std::uint32_t j = cells_.members(cell)[s];
+        if (j == i) continue;
+        const Body& bj = body_[j];
+        double xj[3];
+        bj.position_at(now_, xj);
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) {
+          const double d = xi[k] - (xj[k] + m[k]);
+          d2 += d * d;
         }
+        if (d2 < best2) best2 = d2;
+      }
+    });
   }
   return std::sqrt(best2);
 }
