@@ -150,8 +150,8 @@ def markdown(machine, sections, tables):
     sec = {r["section"]: r for r in sections}
     for engine, rows in tables.items():
         if not rows:
-            lines += [f"## {names[engine]}", "", f"Not in this record: run `make bench` (or `tests/bench/run.sh "
-                      f"build/bin/granpack {engine}`).", ""]
+            lines += [f"## {names[engine]}", "", f"Not in this record: run `make bench` (section `{engine}` alone: "
+                      f"`tests/bench/run.sh build/bin/granpack` with the section name after it).", ""]
             continue
         s = sec.get(engine, {})
         lines += [f"## {names[engine]}", "",

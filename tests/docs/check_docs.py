@@ -12,7 +12,7 @@ import sys
 
 # Documents other branches are writing, linked before they land. A link to one of these may dangle until
 # it is merged; THE LEAD REMOVES EACH ENTRY WHEN ITS FILE IS MERGED (then the link is checked like any other).
-PENDING = {"docs/io-rules.md", "docs/decisions-ls.md"}
+PENDING = {"docs/io-rules.md"}
 
 SKIP_DIRS = {".git", "build", "results", ".snakemake", "node_modules"}
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
