@@ -2,10 +2,9 @@
 # defined up to the term -k ln(Lambda^3/d^3), so only its shape and differences mean anything. Table:
 # figures/fig_entropy.tsv. The paper: the accessible configurations decrease towards RCP.
 load "figures/style.gp"
-set ylabel "S / grain  ({/Symbol L} = d)"
-set key bottom left
+set tmargin at screen 0.89
+set xrange [0:0.75]
+set ylabel "S per grain  (k_B; {/Symbol L} = d)"
 eval mark_transitions
-plot table using (pick("ls_arrested", "rho")):"entropy":"entropy_se" with yerrorbars ls 1 title "LS arrested", \
-     table using (pick("ls_jammed", "rho")):"entropy":"entropy_se" with yerrorbars ls 2 title "LS jammed", \
-     table using (pick("jt", "rho")):"entropy":"entropy_se" with yerrorbars ls 3 title "JT", \
-     table using (pick("experiment", "rho")):"entropy":"entropy_se" with yerrorbars ls 4 title "experiment"
+eval strip
+plot for [i = 1:4] table using (pick(series[i], "rho")):"entropy":"entropy_se" with yerrorbars ls series_ls[i] title series_title[i]

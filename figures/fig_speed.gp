@@ -1,24 +1,82 @@
-# Speed against accuracy: CPU time spent on one plotted point against the relative error it leaves
-# (bootstrap standard error over replicates + |bias against the slowest rate / largest N / all runs|), for
-# each choice the workflow makes; open symbols mark each profile's operating point. Table:
-# results/timing/fig_speed.tsv (this run's own timings, outside the manifest).
-width = 4.6; height = 3.2
+# Speed against accuracy, one panel per quantity: CPU time spent on one plotted point against the relative
+# error it leaves ((bootstrap standard error over replicates + |bias against the slowest rate / largest N /
+# all runs|) / |reference value|), one curve per knob, labelled at its costly end; the Pareto front (the
+# cheapest way this run found to each error) in grey behind; each profile's operating point, where this run
+# measured its setting, marked and named. Table: results/timing/fig_speed.tsv (this run's own timings,
+# outside the manifest); the front is computed here, from the measured rows.
+width = 6.3; height = 2.6
 load "figures/style.gp"
+
+# The table into arrays (it has a few dozen rows): kind, choice, setting, CPU time, error.
+n = 0
+stats table using (n = n + 1, 0) nooutput
+array K[n]; array C[n]; array G[n]; array X[n]; array Y[n]
+i = 0
+stats table using (i = i + 1, K[i] = strcol("kind"), C[i] = strcol("choice"), G[i] = strcol("setting"), \
+  X[i] = (strcol("status") eq "ok" ? column("cpu_seconds") : NaN), \
+  Y[i] = (strcol("status") eq "ok" ? column("rel_error") : NaN), 0) nooutput
+isop(s) = s[1:16] eq "operating point:"
+opname(s) = s[18:]
+ok(j) = X[j] == X[j] && Y[j] == Y[j] && X[j] > 0 && Y[j] > 0
+
+# Panels and their knobs (the "n" rows repeat "estimator_moment": same packings, same moment k).
+array title_of[3] = ["(a) k of arrested LS packings", "(b) k of jammed LS packings", "(c) {/Symbol s}_v(N) / N^{1/2}, global"]
+array knobs_of[3] = ["growth_rate", "estimator_moment estimator_mle", "runs"]
+knob_name(c) = c eq "growth_rate" ? "G" : c eq "runs" ? "M" : "N"
+knob_note(c) = c eq "estimator_moment" ? ", moment k" : c eq "estimator_mle" ? ", ML k" : ""
+in_panel(p, c) = strstrt(" ".knobs_of[p]." ", " ".c." ") > 0
+knob_colour(c) = c eq "growth_rate" ? family[1] : c eq "estimator_moment" ? family[2] : c eq "estimator_mle" ? family[3] : family[5]
+knob_pt(c) = c eq "growth_rate" ? 1 : c eq "estimator_moment" ? 2 : c eq "estimator_mle" ? 4 : 8
+
+# One shared range, so that the panels compare: every measured point, with room on the right for the labels.
+xlo = 1e300; xhi = 0; ylo = 1e300; yhi = 0
+do for [j = 1:n] { if (ok(j)) { xlo = (X[j] < xlo ? X[j] : xlo); xhi = (X[j] > xhi ? X[j] : xhi); ylo = (Y[j] < ylo ? Y[j] : ylo); yhi = (Y[j] > yhi ? Y[j] : yhi) } }
+if (xhi == 0) { xlo = 0.1; xhi = 1; ylo = 0.01; yhi = 1 }
 set logscale xy
+set xrange [xlo / 1.6 : xhi * 20]
+set yrange [ylo / 2.5 : yhi * 2.5]
 set format x "10^{%T}"
 set format y "10^{%T}"
-set xlabel "CPU time per point (s)"
-set ylabel "relative error left"
-set key outside right top font ",7"
-unset mxtics
-unset mytics
-m(choice, name) = (strcol("kind") eq "measured" && strcol("choice") eq choice && strcol("status") eq "ok") ? column(name) : NaN
-op(profile, name) = (strcol("kind") eq "operating point: ".profile && strcol("status") eq "ok") ? column(name) : NaN
-plot table using (m("growth_rate", "cpu_seconds")):"rel_error" with linespoints lc rgb family[1] pt 1 title "growth rate (arrested k)", \
-     table using (m("n", "cpu_seconds")):"rel_error" with linespoints lc rgb family[2] pt 2 title "N (jammed k)", \
-     table using (m("estimator_moment", "cpu_seconds")):"rel_error" with linespoints lc rgb family[3] pt 6 dt 2 title "moment k", \
-     table using (m("estimator_mle", "cpu_seconds")):"rel_error" with linespoints lc rgb family[4] pt 4 dt 3 title "ML k", \
-     table using (m("runs", "cpu_seconds")):"rel_error" with linespoints lc rgb family[5] pt 8 title "runs M ({/Symbol s}_v(N))", \
-     table using (op("smoke", "cpu_seconds")):"rel_error" with points lc rgb "#000000" pt 65 ps 1.6 title "smoke", \
-     table using (op("default", "cpu_seconds")):"rel_error" with points lc rgb "#000000" pt 66 ps 1.6 title "default", \
-     table using (op("paper", "cpu_seconds")):"rel_error" with points lc rgb "#000000" pt 67 ps 1.6 title "paper"
+unset mxtics; unset mytics
+set xlabel "CPU time per point  (s)"
+set ylabel "relative error left  (1)"
+unset key
+
+# The Pareto front of a panel: its measured points by increasing CPU time, each kept when its error is below
+# every cheaper one's; drawn as steps (the error stays until the next cheapest improvement is paid for).
+# (Plotted as an array: `set datafile columnheaders` takes its first element for a header, hence one spare.)
+array FX[n + 1]; array FY[n + 1]
+front(p) = sprintf("m = 0; do for [j = 1:n] { if (K[j] eq 'measured' && in_panel(%d, C[j]) && C[j] ne 'n' && ok(j)) { m = m + 1; FX[m] = X[j]; FY[m] = Y[j] } }; do for [a = 1:m] { do for [b = a + 1:m] { if (FX[b] < FX[a] || (FX[b] == FX[a] && FY[b] < FY[a])) { t = FX[a]; FX[a] = FX[b]; FX[b] = t; t = FY[a]; FY[a] = FY[b]; FY[b] = t } } }; nf = 0; best = 1e300; do for [a = 1:m] { if (FY[a] < best) { nf = nf + 1; FX[nf] = FX[a]; FY[nf] = FY[a]; best = FY[a] } }", p)
+
+set multiplot layout 1, 3 margins 0.09, 0.99, 0.17, 0.84 spacing 0.045, 0
+do for [p = 1:3] {
+  set title title_of[p] font ",9"
+  if (p > 1) { set format y ""; unset ylabel }
+  unset label
+  eval front(p)
+  # Each knob's curve named at its costly end, with the range of the knob it spans.
+  do for [c in knobs_of[p]] {
+    first = 0; last = 0
+    do for [j = 1:n] { if (K[j] eq "measured" && C[j] eq c && ok(j)) { if (first == 0 || X[j] < X[first]) { first = j }; if (last == 0 || X[j] > X[last]) { last = j } } }
+    if (last > 0) {
+      set label sprintf("%s %s{/Symbol \256}%s%s", knob_name(c), G[first], G[last], knob_note(c)) at X[last], Y[last] \
+        offset 0.8, 0 left font ",8" tc rgb knob_colour(c)
+    }
+  }
+  # Each profile's operating point, named beside it.
+  do for [j = 1:n] {
+    if (isop(K[j]) && in_panel(p, C[j]) && C[j] ne "n" && ok(j)) {
+      set label opname(K[j]) at X[j], Y[j] offset -0.9, -0.9 right font ",8"
+    }
+  }
+  # What the grey steps and the diamonds are, once, above the panels.
+  if (p == 1) { set label 90 "grey steps: the Pareto front (the cheapest CPU time this run found for each error);   ◆ a profile's operating point" \
+    at screen 0.5, screen 0.975 center font ",8" }
+  eval strip
+  plot FX using (column(1) - 1 <= nf ? FX[int(column(1)) - 1] : NaN):(column(1) - 1 <= nf ? FY[int(column(1)) - 1] : NaN) with steps lc rgb "#C8C8C8" lw 6 notitle, \
+       for [c in knobs_of[p]] table using ((strcol("kind") eq "measured" && strcol("choice") eq c && strcol("status") eq "ok") ? column("cpu_seconds") : NaN):"rel_error" \
+         with linespoints lc rgb knob_colour(c) pt knob_pt(c) ps 0.8 lw 1.2 notitle, \
+       table using ((isop(strcol("kind")) && in_panel(p, strcol("choice")) && strcol("choice") ne "n" && strcol("status") eq "ok") ? column("cpu_seconds") : NaN):"rel_error" \
+         with points lc rgb "#000000" pt 13 ps 1.3 notitle
+}
+unset multiplot

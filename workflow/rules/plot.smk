@@ -1,5 +1,6 @@
 # Stage 4: figures. One gnuplot script per figure (the registry's script, sharing figures/style.gp) draws
-# figures/<fig>.pdf and .png from its one table, after checking the table's sidecar. Then the manifest: the
+# figures/<fig>.pdf and .png from its one table, after checking the table's sidecar, and the same PNG without
+# key and labels for the overlap check (tests/figures/check_overlap.py). Then the manifest: the
 # union of every sidecar this profile made, rehashed (results/MANIFEST.sha256; make verify).
 
 TABLES = ["packings", "points", "global", "stability", "precision", "claims_calibration"]
@@ -26,6 +27,7 @@ rule plot:
     output:
         pdf="figures/{fig}.pdf",
         png="figures/{fig}.png",
+        dataonly="results/checks/figures/{fig}.dataonly.png",
     log:
         "results/logs/plot/{fig}.log",
     wildcard_constraints:
@@ -38,6 +40,8 @@ rule plot:
         "({params.job} {params.check} -- gnuplot -e \"table='{input.table}'; out='{output.pdf}';"
         " term='pdf'; {params.vars}\" {input.script}"
         " && gnuplot -e \"table='{input.table}'; out='{output.png}'; term='png'; {params.vars}\""
+        " {input.script}"
+        " && gnuplot -e \"table='{input.table}'; out='{output.dataonly}'; term='png'; dataonly=1; {params.vars}\""
         " {input.script}) 2> {log}"
 
 
