@@ -62,4 +62,4 @@ array series_title[4] = ["LS arrested", "LS jammed", "experiment", "JT"]
 # the plotting area, where no data can be.
 if (!exists("rlp")) rlp = 0.555
 if (!exists("rcp")) rcp = 0.645
-mark_transitions = sprintf("set arrow 101 from %g, graph 0 to %g, graph 1 nohead ls 9 front; set arrow 102 from %g, graph 0 to %g, graph 1 nohead ls 9 front; set label 101 'RLP' at %g, graph 1 offset 0, 0.45 center font ',8' tc rgb '#666666'; set label 102 'RCP' at %g, graph 1 offset 0, 0.45 center font ',8' tc rgb '#666666'", rlp, rlp, rcp, rcp, rlp, rcp)
+mark_transitions = sprintf("set arrow 101 from %g, graph 0 to %g, graph 1 nohead ls 9 front; set arrow 102 from %g, graph 0 to %g, graph 1 nohead ls 9 front; set label 101 'RLP' at %g, graph 1 offset 0, 0.8 center font ',8' tc rgb '#666666'; set label 102 'RCP' at %g, graph 1 offset 0, 0.8 center font ',8' tc rgb '#666666'", rlp, rlp, rcp, rcp, rlp, rcp)

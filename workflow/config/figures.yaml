@@ -116,6 +116,7 @@ fig_stability:
   rule: aggregate_stability
   script: figures/fig_stability.gp
   view: stability
+  plot_vars: [tolerances]
   inputs: {groups: [{packings: stability}]}
 fig_speed:
   table: results/timing/fig_speed.tsv

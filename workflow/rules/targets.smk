@@ -207,6 +207,8 @@ PLOT_VARS = {
     "sizes": lambda: "sizes='" + " ".join(str(n) for n in GL["sizes"]) + "'",
     "panels": lambda: "panels='" + " ".join(d["selector"] for d in distribution_stems()) + "'",
     "cutoffs": lambda: "cutoffs='" + " ".join(fmt(c) for c in config["cna"]["sweep"]) + "'",
+    "tolerances": lambda: "tol_base={base}; tol_voropp={voropp_printed}; tol_per_jitter={per_jitter}".format(
+        **config["stability"]["fcc"]["tolerance"]),
 }
 
 
