@@ -2,13 +2,13 @@
 # value at rho = 0 (Gilbert 1962: 5.586); (b) the jammed range the original's inset magnifies, beside rather
 # than over the data. The grey band is the original's "between 11 and 15" for jammed packings, from RLP to
 # RCP. Table: figures/fig4_k.tsv.
-width = 6.3; height = 2.8
+width = 6.3; height = 3.0
 load "figures/style.gp"
 k_poisson = 5.586
-set multiplot layout 1, 2 margins 0.08, 0.98, 0.15, 0.80 spacing 0.08, 0
+set multiplot layout 1, 2 margins 0.08, 0.98, 0.14, 0.75 spacing 0.08, 0
 set ylabel "k  (1)"
-set key maxrows 1
-set object 1 rectangle from rlp, 11 to rcp, 15 behind fc ls 10 fs solid noborder
+set key horizontal maxrows 2
+set object 1 rectangle from rlp, 11 to rcp, 15 front fc ls 10 fs transparent solid 0.3 noborder
 set title "(a) all packings" font ",9" offset 0, 0.7
 set xrange [-0.02:0.75]
 set yrange [0:*]
@@ -17,7 +17,7 @@ set arrow 103 from graph 0, first k_poisson to graph 1, first k_poisson nohead l
 eval strip
 plot table using (pick("poisson", "rho")):"k_moment":"k_moment_se" with yerrorbars ls 5 title "Poisson", \
      for [i = 1:4] table using (pick(series[i], "rho")):"k_moment":"k_moment_se" with yerrorbars ls series_ls[i] title series_title[i], \
-     NaN with boxes fc ls 10 fs solid noborder title "original: jammed k 11-15", \
+     NaN with boxes fc ls 10 fs transparent solid 0.3 noborder title "original: jammed k 11-15", \
      NaN with lines ls 9 title "Poisson k = 5.586"
 unset key
 unset arrow 103

@@ -11,6 +11,6 @@ set xrange [0.545:0.665]  # jammed packings only: the RLP and RCP lines inside t
 eval mark_transitions
 eval strip
 plot for [i = 1:n_sizes] table using (pickwhere("global", "n", real(word(sizes, i)), "rho")):"sigma":"sigma_se" \
-       with yerrorbars lc rgb family[i] pt family_pt[i] ps 0.7 title sprintf("N = %s", word(sizes, i)), \
-     table using (pick("local", "rho")):"sigma":"sigma_se" with yerrorbars lc rgb "#000000" pt 3 ps 0.8 \
+       with yerrorbars lc rgb family[i] pt family_pt[i] ps 0.5 title sprintf("N = %s", word(sizes, i)), \
+     table using (pick("local", "rho")):"sigma":"sigma_se" with yerrorbars lc rgb "#000000" pt 3 ps 0.6 \
        title "local {/Symbol s}_v"

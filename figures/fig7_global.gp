@@ -11,8 +11,8 @@ set ylabel "k_{glob} / N,  k_{local}  (1)"
 eval mark_transitions
 eval strip
 plot for [i = 1:n_sizes] table using (pickwhere("global", "n", real(word(sizes, i)), "rho")):"k":"k_se" \
-       with yerrorbars lc rgb family[i] pt family_pt[i] ps 0.7 title sprintf("N = %s", word(sizes, i)), \
-     table using (pick("local", "rho")):"k":"k_se" with yerrorbars lc rgb "#000000" pt 3 ps 0.8 title "local"
+       with yerrorbars lc rgb family[i] pt family_pt[i] ps 0.5 title sprintf("N = %s", word(sizes, i)), \
+     table using (pick("local", "rho")):"k":"k_se" with yerrorbars lc rgb "#000000" pt 3 ps 0.6 title "local"
 unset key
 set title "(b) compactivity" font ",9" offset 0, 0.7
 set ylabel "{/Symbol c}  (d^3)"
@@ -21,6 +21,6 @@ unset label
 eval mark_transitions
 eval strip
 plot for [i = 1:n_sizes] table using (pickwhere("global", "n", real(word(sizes, i)), "rho")):"chi":"chi_se" \
-       with yerrorbars lc rgb family[i] pt family_pt[i] ps 0.7 notitle, \
-     table using (pick("local", "rho")):"chi":"chi_se" with yerrorbars lc rgb "#000000" pt 3 ps 0.8 notitle
+       with yerrorbars lc rgb family[i] pt family_pt[i] ps 0.5 notitle, \
+     table using (pick("local", "rho")):"chi":"chi_se" with yerrorbars lc rgb "#000000" pt 3 ps 0.6 notitle
 unset multiplot

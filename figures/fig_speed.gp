@@ -60,13 +60,13 @@ do for [p = 1:3] {
     do for [j = 1:n] { if (K[j] eq "measured" && C[j] eq c && ok(j)) { if (first == 0 || X[j] < X[first]) { first = j }; if (last == 0 || X[j] > X[last]) { last = j } } }
     if (last > 0) {
       set label sprintf("%s %s{/Symbol \256}%s%s", knob_name(c), G[first], G[last], knob_note(c)) at X[last], Y[last] \
-        offset 0.8, 0 left font ",8" tc rgb knob_colour(c)
+        offset 1.4, 0 left font ",8" tc rgb knob_colour(c)
     }
   }
   # Each profile's operating point, named beside it.
   do for [j = 1:n] {
     if (isop(K[j]) && in_panel(p, C[j]) && C[j] ne "n" && ok(j)) {
-      set label opname(K[j]) at X[j], Y[j] offset -0.9, -0.9 right font ",8"
+      set label opname(K[j]) at X[j], Y[j] offset 0, -1.8 center font ",8"
     }
   }
   # What the grey steps and the diamonds are, once, above the panels.
@@ -75,8 +75,8 @@ do for [p = 1:3] {
   eval strip
   plot FX using (column(1) - 1 <= nf ? FX[int(column(1)) - 1] : NaN):(column(1) - 1 <= nf ? FY[int(column(1)) - 1] : NaN) with steps lc rgb "#C8C8C8" lw 6 notitle, \
        for [c in knobs_of[p]] table using ((strcol("kind") eq "measured" && strcol("choice") eq c && strcol("status") eq "ok") ? column("cpu_seconds") : NaN):"rel_error" \
-         with linespoints lc rgb knob_colour(c) pt knob_pt(c) ps 0.8 lw 1.2 notitle, \
+         with linespoints lc rgb knob_colour(c) pt knob_pt(c) ps 0.5 lw 1.2 notitle, \
        table using ((isop(strcol("kind")) && in_panel(p, strcol("choice")) && strcol("choice") ne "n" && strcol("status") eq "ok") ? column("cpu_seconds") : NaN):"rel_error" \
-         with points lc rgb "#000000" pt 13 ps 1.3 notitle
+         with points lc rgb "#000000" pt 13 ps 0.8 notitle
 }
 unset multiplot

@@ -37,8 +37,8 @@ set mytics 1
 # The method key, once, above the figure.
 set key at screen 0.5, screen 0.995 center top horizontal maxrows 1 reverse Left samplen 2 width 0.5 font ",8"
 eval strip
-plot table using (jit(at("voronoi", gp, "x"))):"y" with linespoints lc rgb family[1] pt 2 title "granpack", \
-     table using (jit(at("voronoi", vp, "x"))):"y" with linespoints lc rgb family[2] pt 4 title "voro++ 0.4.6 (Debian)", \
+plot table using (jit(at("voronoi", gp, "x"))):"y" with linespoints lc rgb family[1] pt 2 ps 0.6 title "granpack", \
+     table using (jit(at("voronoi", vp, "x"))):"y" with linespoints lc rgb family[2] pt 4 ps 0.6 title "voro++ 0.4.6 (Debian)", \
      NaN with lines lc rgb family[1] dt 2 title "tolerance (dashed)", \
      table using (jit(bad("voronoi", "x"))):(-0.4) with points lc rgb red pt 7 ps 0.6 title "failed run"
 unset key
@@ -51,8 +51,8 @@ set yrange [1e-16:1]
 set ytics 1e-15, 1e3 add ("1" 1) 
 set mytics 1
 eval strip
-plot table using (jit(at("voronoi", gp, "x"))):(column("y2") > 0 ? column("y2") : NaN) with linespoints lc rgb family[1] pt 2 notitle, \
-     table using (jit(at("voronoi", vp, "x"))):(column("y2") > 0 ? column("y2") : NaN) with linespoints lc rgb family[2] pt 4 notitle, \
+plot table using (jit(at("voronoi", gp, "x"))):(column("y2") > 0 ? column("y2") : NaN) with linespoints lc rgb family[1] pt 2 ps 0.6 notitle, \
+     table using (jit(at("voronoi", vp, "x"))):(column("y2") > 0 ? column("y2") : NaN) with linespoints lc rgb family[2] pt 4 ps 0.6 notitle, \
      (x < 1e-16 ? tol_base : tol_base + tol_per_jitter * x) with lines lc rgb family[1] dt 2 notitle, \
      (x < 1e-16 ? tol_voropp : tol_voropp + tol_per_jitter * x) with lines lc rgb family[2] dt 2 notitle
 # --- column 2: LS near jamming -------------------------------------------------------------------------------
@@ -69,7 +69,7 @@ set ytics 1e-15, 1e3 add ("0" 1e-19)
 atleast(v) = v > 1e-19 ? v : 1e-19
 set arrow 201 from graph 0, first overlap_limit to graph 1, first overlap_limit nohead lc rgb red dt 2
 eval strip
-plot table using (ok("ls", "x")):(atleast(column("y"))) with linespoints lc rgb family[1] pt 2 notitle, \
+plot table using (ok("ls", "x")):(atleast(column("y"))) with linespoints lc rgb family[1] pt 2 ps 0.6 notitle, \
      table using (bad("ls", "x")):(2e-19) with points lc rgb red pt 7 ps 0.6 notitle
 unset arrow 201
 set title "(e) LS: density reached" font ",9"
@@ -81,7 +81,7 @@ set yrange [*:*]
 set ytics autofreq
 set mytics 2
 eval strip
-plot table using (ok("ls", "x")):"y2" with linespoints lc rgb family[1] pt 2 notitle, \
+plot table using (ok("ls", "x")):"y2" with linespoints lc rgb family[1] pt 2 ps 0.6 notitle, \
      table using (bad("ls", "x")):(column("y2") == column("y2") ? column("y2") : NaN) with points lc rgb red pt 7 ps 0.6 notitle
 # --- column 3: JT ----------------------------------------------------------------------------------------------
 unset arrow 202
@@ -96,7 +96,7 @@ set ytics 0.1
 set arrow 301 from graph 0, first rlp to graph 1, first rlp nohead ls 9
 set label 301 "RLP" at graph 0.98, first rlp offset 0, -0.6 right font ",8" tc rgb "#666666"
 eval strip
-plot table using (ok("jt", "x")):"y" with linespoints lc rgb family[3] pt 3 notitle, \
+plot table using (ok("jt", "x")):"y" with linespoints lc rgb family[3] pt 3 ps 0.6 notitle, \
      table using (bad("jt", "x")):(0.01) with points lc rgb red pt 7 ps 0.6 notitle
 unset arrow 301
 unset label 301
@@ -106,5 +106,5 @@ set ylabel "steps"
 set yrange [0:*]
 set ytics autofreq
 eval strip
-plot table using (ok("jt", "x")):"y2" with linespoints lc rgb family[3] pt 3 notitle
+plot table using (ok("jt", "x")):"y2" with linespoints lc rgb family[3] pt 3 ps 0.6 notitle
 unset multiplot

@@ -4,7 +4,7 @@
 width = 6.3; height = 4.4
 load "figures/style.gp"
 n_panels = words(panels)
-set multiplot layout 2, (n_panels + 1) / 2 margins 0.08, 0.98, 0.09, 0.88 spacing 0.07, 0.12
+set multiplot layout 2, (n_panels + 1) / 2 margins 0.08, 0.98, 0.09, 0.88 spacing 0.08, 0.15
 set xlabel "(V - V_{min}) / (@^{\\_}V - V_{min})"
 set ylabel "probability density  (1)"
 set logscale y

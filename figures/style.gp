@@ -12,7 +12,9 @@ if (!exists("dataonly")) dataonly = 0
 if (term eq "pdf") {
   set terminal pdfcairo enhanced color font "Helvetica,9" size width, height linewidth 1
 } else {
-  set terminal pngcairo enhanced color font "Helvetica,9" size width*200, height*200 linewidth 1
+  # 200 pixels per inch, drawn as the PDF rasterized at 200 per inch looks (the overlap check relies on it):
+  # measured, cairo's PNG text needs x1.38, its points x2.8 and its lines x1.5 to match the PDF's.
+  set terminal pngcairo enhanced color font "Helvetica,9" size width*200, height*200 fontscale 1.38 pointscale 2.8 linewidth 1.5
 }
 set output out
 set datafile separator "\t"
@@ -21,6 +23,7 @@ set datafile missing "NaN"
 set encoding utf8
 set border lw 0.8
 set tics nomirror out scale 0.6
+
 set mxtics 2
 set mytics 2
 set xlabel "packing fraction {/Symbol r}  (1)"
@@ -35,13 +38,14 @@ eval key_above
 strip = dataonly ? "unset key; unset label" : ""
 
 # Series: colour and symbol (pt 1 +, 2 x, 3 *, 6 open circle, 5 filled square).
-set style line 1 lc rgb "#009E73" pt 1 ps 0.7 lw 1.0   # ls_arrested
-set style line 2 lc rgb "#0072B2" pt 2 ps 0.7 lw 1.0   # ls_jammed
-set style line 3 lc rgb "#D55E00" pt 3 ps 0.7 lw 1.0   # jt
-set style line 4 lc rgb "#000000" pt 6 ps 1.0 lw 1.0   # experiment: the circle is the experiments' alone
-set style line 5 lc rgb "#CC79A7" pt 5 ps 0.7 lw 1.0   # poisson
+set style line 1 lc rgb "#009E73" pt 1 ps 0.5 lw 1.0   # ls_arrested
+set style line 2 lc rgb "#0072B2" pt 2 ps 0.5 lw 1.0   # ls_jammed
+set style line 3 lc rgb "#D55E00" pt 3 ps 0.5 lw 1.0   # jt
+set style line 4 lc rgb "#000000" pt 6 ps 0.7 lw 1.0   # experiment: the circle is the experiments' alone
+set style line 5 lc rgb "#CC79A7" pt 5 ps 0.5 lw 1.0   # poisson
 set style line 9 lc rgb "#999999" dt 2 lw 0.8          # reference lines
-set style line 10 lc rgb "#E8E8E8"                     # reference bands (a range the original quotes)
+set style line 10 lc rgb "#B8B8B8"                     # reference bands (a range the original quotes), drawn
+# in front, translucent: a point over its error bar has a white disc that would show on an opaque band
 # A palette for lines of one family (each N, each cutoff, each q); symbols other than the experiments'.
 array family[8] = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442"]
 array family_pt[8] = [2, 1, 4, 8, 10, 12, 3, 14]
