@@ -33,7 +33,8 @@ xlo = 1e300; xhi = 0; ylo = 1e300; yhi = 0
 do for [j = 1:n] { if (ok(j)) { xlo = (X[j] < xlo ? X[j] : xlo); xhi = (X[j] > xhi ? X[j] : xhi); ylo = (Y[j] < ylo ? Y[j] : ylo); yhi = (Y[j] > yhi ? Y[j] : yhi) } }
 if (xhi == 0) { xlo = 0.1; xhi = 1; ylo = 0.01; yhi = 1 }
 set logscale xy
-set xrange [xlo / 5 : xhi * 80]
+xmin_ = xlo / 5; xmax_ = xhi * 30
+set xrange [xmin_ : xmax_]
 set yrange [ylo / 2.5 : yhi * 2.5]
 set format x "10^{%T}"
 set format y "10^{%T}"
@@ -63,8 +64,16 @@ do for [p = 1:3] {
     first = 0; last = 0
     do for [j = 1:n] { if (K[j] eq "measured" && C[j] eq c && ok(j)) { if (first == 0 || X[j] < X[first]) { first = j }; if (last == 0 || X[j] > X[last]) { last = j } } }
     if (last > 0) {
-      set label (knob_note(c) ne "" ? knob_note(c) : sprintf("%s %s{/Symbol \256}%s", knob_name(c), G[first], G[last])) at X[last], Y[last] \
-        offset 1.4, 0 left font ",8" tc rgb knob_colour(c)
+      txt = (knob_note(c) ne "" ? knob_note(c) : sprintf("%s %s{/Symbol \256}%s", knob_name(c), G[first], G[last]))
+      # Right of the point if it fits in the panel (about 0.06 in a character at 8 pt, the panel 1.7 in wide),
+      # else left of it, below the curve that rises to the left.
+      room = (log(xmax_) - log(X[last])) / (log(xmax_) - log(xmin_)) * 1.7
+      glyphs = (knob_note(c) ne "" ? strlen(txt) : strlen(sprintf("%s %s>%s", knob_name(c), G[first], G[last])))
+      if (room > 0.06 * glyphs + 0.15) {
+        set label txt at X[last], Y[last] offset 1.4, 0 left font ",8" tc rgb knob_colour(c)
+      } else {
+        set label txt at X[last], Y[last] offset -1.4, -0.3 right font ",8" tc rgb knob_colour(c)
+      }
     }
   }
   eval strip
