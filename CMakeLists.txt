@@ -22,9 +22,24 @@ find_package(Catch2 2.13 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer on every target (.ci/run: the io, util and cli tests).
+option(GRANPACK_SANITIZE "build everything with -fsanitize=address,undefined" OFF)
+if(GRANPACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# clang only: the libFuzzer targets of tests/fuzz (tests/fuzz/run.sh makes such a build of its own).
+option(GRANPACK_FUZZ "build the libFuzzer targets (clang)" OFF)
+
 add_subdirectory(src)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
   add_subdirectory(tests/bench)
+  add_test(NAME fuzz/text_and_hdf5 COMMAND bash ${PROJECT_SOURCE_DIR}/tests/fuzz/run.sh ${PROJECT_SOURCE_DIR}
+           ${PROJECT_BINARY_DIR}/fuzz-build)
+  set_tests_properties(fuzz/text_and_hdf5 PROPERTIES LABELS slow TIMEOUT 1800)
+endif()
+if(GRANPACK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

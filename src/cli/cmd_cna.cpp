@@ -2,7 +2,9 @@
 // Delta at one or more cutoffs, from one neighbour search.
 #include <malloc.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "analyze/cna.hpp"
@@ -10,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "granpack/version.hpp"
 #include "io/text_packing.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/options.hpp"
 #include "util/sha256.hpp"
@@ -17,6 +20,8 @@
 namespace granpack {
 
 namespace {
+
+constexpr double kCnaWarnNeighbours = 500;
 
 void print_table(const CnaResult& r) {
   std::printf("grains %zu, counted %zu%s, min_distance %.17g d\n", r.grains, r.counted_grains,
@@ -28,6 +33,31 @@ void print_table(const CnaResult& r) {
       if (c.q_counts[q] > 0)
         std::printf("  p(%zu) = %.6f  (%lld pairs)\n", q, c.p(q), static_cast<long long>(c.q_counts[q]));
   }
+}
+
+// The work grows as the square of the neighbours within the cutoff: say so before a run of minutes or hours
+// (a cutoff of a few d has ~50-400; the paper's are below 1.5 d).
+void warn_if_costly(const Packing& p, double cutoff) {
+  if (p.box && *p.box <= 2 * cutoff) return;  // refused next (box too small): the error is the one line
+  double volume;
+  if (p.box) {
+    volume = *p.box * *p.box * *p.box;
+  } else {
+    Vec3 lo = p.positions[0], hi = p.positions[0];
+    for (const auto& x : p.positions) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    const Vec3 e = hi - lo;
+    volume = std::max(e[0] * e[1] * e[2], 1e-300);
+  }
+  const double neighbours =
+      std::min(double(p.size() - 1), double(p.size()) * (4.0 * M_PI / 3.0) * cutoff * cutoff * cutoff / volume);
+  if (neighbours > kCnaWarnNeighbours)
+    std::fprintf(stderr,
+                 "granpack cna: warning: cutoff %s d reaches ~%.0f neighbours per grain (above %.0f); the count "
+                 "grows as their square per grain: expect a long run\n",
+                 shortest_decimal(cutoff).c_str(), neighbours, kCnaWarnNeighbours);
 }
 
 }  // namespace
@@ -53,13 +83,18 @@ int cmd_cna(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   const std::vector<double> cutoffs =
       o.has("--cutoff") ? o.get_double_list("--cutoff") : std::vector<double>{kCnaDefaultCutoff};
-  for (double c : cutoffs)
-    if (!(c > 0)) throw UsageError("--cutoff must be positive, got " + shortest_decimal(c));
+  for (std::size_t k = 0; k < cutoffs.size(); ++k) {
+    if (!(cutoffs[k] > 0)) throw UsageError("--cutoff must be positive, got " + shortest_decimal(cutoffs[k]));
+    for (std::size_t m = 0; m < k; ++m)
+      if (cutoffs[m] == cutoffs[k]) throw UsageError("--cutoff " + shortest_decimal(cutoffs[k]) + " is given twice");
+  }
   const double margin = o.get_double("--margin", kCnaDefaultMargin);
   if (margin < 0) throw UsageError("--margin must be non-negative, got " + shortest_decimal(margin));
   const std::string input = o.positional_arg(0);
+  if (o.has("--out")) check_output_target(o.get_string("--out"), {input});
 
   const Packing packing = read_packing(input);
+  warn_if_costly(packing, *std::max_element(cutoffs.begin(), cutoffs.end()));
   const CnaResult r = common_neighbours(packing, cutoffs, margin);
 
   if (o.has("--out")) {

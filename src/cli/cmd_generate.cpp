@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "generate/poisson.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/options.hpp"
 
@@ -37,8 +38,8 @@ int cmd_generate_poisson(int argc, char** argv) {
             "N independent uniform points in a periodic cube: the ideal-gas (rho -> 0) limit. Without --box the\n"
             "side is chosen so that unit-diameter spheres would fill a packing fraction of 1e-6.");
   o.value("--n", "N", "number of points (>= 2)")
-      .value("--seed", "S", "random seed (0 .. 2^64-1)")
-      .value("--box", "L", "cube side in sphere diameters (default: packing fraction 1e-6)")
+      .value("--seed", "S", "random seed (0 .. 2^63-1)")
+      .value("--box", "L", "cube side in sphere diameters, in [1e-50, 1e50] (default: packing fraction 1e-6)")
       .value("--out", "F.h5", "output packing (written atomically)")
       .flag("--json", "print a JSON summary on stdout");
   if (!o.parse(argc, argv)) return 0;
@@ -47,7 +48,11 @@ int cmd_generate_poisson(int argc, char** argv) {
   if (n < 2) throw UsageError("--n must be at least 2");
   const std::uint64_t seed = o.get_seed("--seed");
   const std::string out = o.get_string("--out");
-  Packing p = generate_poisson(std::size_t(n), seed, o.get_optional_double("--box"));
+  check_output_target(out);
+  const std::optional<double> box = o.get_optional_double("--box");
+  if (box && !(*box >= kMinBoxSide && *box <= kMaxBoxSide))
+    throw UsageError("--box must lie in [1e-50, 1e50] d, got " + format_double(*box));
+  Packing p = generate_poisson(std::size_t(n), seed, box);
   write_packing(out, p);
   if (o.has("--json")) {
     Json j = Json::object();

@@ -1,6 +1,7 @@
 // granpack generate ls: the Lubachevsky-Stillinger generator's command line (generate/ls.hpp does the work).
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "generate/ls.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/options.hpp"
 #include "util/progress.hpp"
@@ -33,16 +35,17 @@ int cmd_generate_ls(int argc, char** argv) {
             "time with velocities rescaled to rms speed 1 after every E*N events; jammed when the reduced pressure\n"
             "exceeds P, or arrested exactly at packing fraction PHI (then optionally held at fixed diameter for T).\n"
             "Gamma = (dD/dt)/v_rms = 2G. The packing is stored with d = 1.");
-  o.value("--n", "N", "number of spheres (>= 2)")
-      .value("--seed", "S", "random seed (0 .. 2^64-1)")
+  o.value("--n", "N", "number of spheres, 2 .. 5e7")
+      .value("--seed", "S", "random seed (0 .. 2^63-1)")
       .value("--growth-rate", "G", "radius growth rate in box sides per unit time (> 0; the paper: 500 .. 1e-5)")
       .value("--target-fraction", "PHI", "stop the growth at this packing fraction, in (0, 0.74)")
-      .value("--max-pressure", "P", "jammed when the reduced pressure exceeds P (default 1e12)")
+      .value("--max-pressure", "P", "jammed when the reduced pressure exceeds P (> 1, default 1e12)")
       .value("--equilibrate-time", "T", "after --target-fraction, run at fixed diameter for time T (default 0)")
       .value("--events-per-cycle", "E", "events per sphere between velocity rescalings (default 20)")
       .value("--max-events", "M", "stop after M events even if not jammed (stop_reason event_limit)")
       .value("--out", "F.h5", "output packing (written atomically)")
       .flag("--json", "print a JSON summary on stdout");
+  declare_progress_options(o);
   if (!o.parse(argc, argv)) return 0;
   const auto wall0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();
@@ -65,17 +68,29 @@ int cmd_generate_ls(int argc, char** argv) {
   }
   const std::string out = o.get_string("--out");
   validate(p);
+  check_output_target(out);
 
-  Progress progress("generate ls");
+  Progress progress("generate ls", progress_settings(o));
+  double log_z0 = NAN;  // log of the first reduced pressure seen
   const LsResult r = generate_ls(p, [&](const LsProgress& s) {
     if (!progress.enabled()) return;
     const double t = progress.elapsed_seconds();
-    // Rough time to jam from the free-volume law Z ~ 3 phi_J / (phi_J - phi): phi_J ~ phi (1 + 3 / Z).
-    const double goal = p.target_fraction ? *p.target_fraction : s.packing_fraction * (1.0 + 3.0 / s.reduced_pressure);
+    // Arrest: the volume fraction reached. Jamming: the share of the climb of log Z from its first value to
+    // log P, which the pressure covers at a steadier pace than phi approaches phi_J (Z ~ 3 phi_J/(phi_J - phi)
+    // puts nearly all of phi's change in the first seconds and nearly all of the time after it).
+    double fraction = -1.0;
+    if (p.target_fraction) {
+      fraction = std::pow(s.packing_fraction / *p.target_fraction, 3.0);
+    } else if (s.reduced_pressure > 0) {
+      if (std::isnan(log_z0)) log_z0 = std::log(std::max(s.reduced_pressure, 1.0));
+      const double span = std::log(p.max_pressure) - log_z0;
+      if (span > 0) fraction = (std::log(std::max(s.reduced_pressure, 1.0)) - log_z0) / span;
+    }
+    if (p.max_events) fraction = std::max(fraction, double(s.events) / double(*p.max_events));
     char line[200];
     std::snprintf(line, sizeof line, "phi %.5f  Z %.3g  %.3g collisions/s", s.packing_fraction, s.reduced_pressure,
                   t > 0 ? double(s.collisions) / t : 0.0);
-    progress.update(std::isfinite(goal) && goal > 0 ? std::pow(s.packing_fraction / goal, 3.0) : -1.0, line);
+    progress.update(fraction, line);
   });
   write_packing(out, r.packing);
   if (o.has("--json")) {

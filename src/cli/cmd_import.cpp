@@ -3,6 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "io/text_packing.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/options.hpp"
 
@@ -35,6 +36,7 @@ int cmd_import(int argc, char** argv) {
   }
   t.wrap = o.has("--wrap");
   const std::string out = o.get_string("--out");
+  check_output_target(out, {o.positional_arg(0)});
   const Packing p = import_text(o.positional_arg(0), t);
   write_packing(out, p);
   if (o.has("--json")) {

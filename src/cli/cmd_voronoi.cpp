@@ -2,7 +2,6 @@
 // statistics. The engine is in analyze/voronoi*.cpp, the statistics in analyze/kgamma.cpp and
 // analyze/voronoi_summary.cpp, the file format in io/voronoi_file.hpp; this only wires them together.
 #include <chrono>
-#include <filesystem>
 
 #include "analyze/voronoi.hpp"
 #include "analyze/voronoi_summary.hpp"
@@ -12,6 +11,7 @@
 #include "io/packing.hpp"
 #include "io/text_packing.hpp"
 #include "io/voronoi_file.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/options.hpp"
 #include "util/sha256.hpp"
@@ -26,18 +26,15 @@ int cmd_voronoi(int argc, char** argv) {
             "only grains at least M inside the convex hull of the centres get a cell; the rest are flagged.");
   o.positional("F.h5", "packing file")
       .value("--out", "V.h5", "output: volumes, interior flags, summary, provenance (written atomically)")
-      .value("--margin", "M", "bounded samples: distance from the hull, in d, a grain needs for a cell (default 2;"
-                              " ignored when periodic)")
+      .value("--margin", "M", "bounded samples: distance from the hull, in d, a grain needs for a cell (>= 0,"
+                              " default 2; hull grains never get one; ignored when periodic)")
       .flag("--json", "print the summary as one JSON object on stdout");
   if (!o.parse(argc, argv)) return 0;
   const auto start = std::chrono::steady_clock::now();
   const std::string in = o.positional_arg(0), out = o.get_string("--out");
   const double margin = o.get_double("--margin", 2.0);
-  if (!(margin > 0)) throw UsageError("--margin must be positive");
-  {
-    std::error_code ec;
-    if (std::filesystem::equivalent(in, out, ec)) throw UsageError("--out would overwrite the input '" + in + "'");
-  }
+  if (!(margin >= 0)) throw UsageError("--margin must be non-negative, got " + format_double(margin));
+  check_output_target(out, {in});
   const Packing p = read_packing(in);
   VoronoiCells cells;
   if (p.periodic()) {

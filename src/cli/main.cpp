@@ -53,16 +53,16 @@ int main(int argc, char** argv) {
     try {
       return c.run(argc - 2, argv + 2);
     } catch (const granpack::UsageError& e) {
-      std::fprintf(stderr, "granpack %s: %s\n", c.name, e.what());
+      std::fprintf(stderr, "granpack %s: %s\n", c.name, granpack::printable(e.what()).c_str());
       return 2;
     } catch (const std::bad_alloc&) {
       std::fprintf(stderr, "granpack %s: out of memory\n", c.name);
       return 1;
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "granpack %s: %s\n", c.name, e.what());
+      std::fprintf(stderr, "granpack %s: %s\n", c.name, granpack::printable(e.what()).c_str());
       return 1;
     }
   }
-  std::fprintf(stderr, "granpack: unknown command '%s' (see granpack --help)\n", name.c_str());
+  std::fprintf(stderr, "granpack: unknown command '%s' (see granpack --help)\n", granpack::printable(name).c_str());
   return 2;
 }

@@ -113,9 +113,10 @@ CellGrid::RankPair CellGrid::closest_pair_within(double radius) const {
 ClosestPair closest_pair(const Points& x, std::optional<double> box) {
   ClosestPair best{std::numeric_limits<double>::infinity(), 0, 0};
   if (x.size() < 2) return best;
-  double volume;
+  double volume, reach;
   if (box) {
     volume = *box * *box * *box;
+    reach = 0.499 * *box;
   } else {
     Vec3 lo = x[0], hi = x[0];
     for (const auto& p : x) {
@@ -124,30 +125,34 @@ ClosestPair closest_pair(const Points& x, std::optional<double> box) {
     }
     const Vec3 e = hi - lo;
     volume = std::max({e[0] * e[1] * e[2], e.maxCoeff() * e.maxCoeff() * e.maxCoeff() * 1e-9, 1e-300});
+    reach = e.norm();  // every pair lies within the bounding box's diagonal
   }
   // Disjoint balls of diameter r_min around the points fill at most 0.7405 of the volume, so
   // r_min <= 1.1225 (V/N)^(1/3): a first search radius of 1.2 (V/N)^(1/3) almost always finds it; if it
-  // finds no pair at all (bounded samples are not space-filling), double the radius.
+  // finds no pair at all (bounded samples are not space-filling), double the radius, up to the reach of
+  // every pair; past it (or if the squares cannot be represented) all pairs are compared directly, so the
+  // search always ends.
   double r = 1.2 * std::cbrt(volume / double(x.size()));
-  while (true) {
-    if (box) r = std::min(r, 0.499 * *box);
+  for (int round = 0; round < 200 && r > 0 && std::isfinite(r * r) && std::isfinite(reach); ++round) {
+    if (box) r = std::min(r, reach);
     const CellGrid grid(x, box, r, std::max<std::size_t>(x.size(), 27));
     const CellGrid::RankPair p = grid.closest_pair_within(r);
     if (p.r != p.s) {
       const std::size_t i = grid.sorted_index()[p.r], j = grid.sorted_index()[p.s];
       return {std::sqrt(p.distance2), std::min(i, j), std::max(i, j)};
     }
-    if (box && r >= 0.499 * *box) {
-      // Fewer points than half-box spacing: brute force over all pairs.
-      for (std::size_t i = 0; i < x.size(); ++i)
-        for (std::size_t j = i + 1; j < x.size(); ++j) {
-          const double dist = min_image(x[j] - x[i], *box).norm();
-          if (dist < best.distance) best = {dist, i, j};
-        }
-      return best;
-    }
+    if (r >= reach) break;
     r *= 2;
   }
+  // Fewer points than half-box spacing, or coordinates beyond what a squared distance can hold.
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (std::size_t j = i + 1; j < x.size(); ++j) {
+      const Vec3 d = box ? min_image(x[j] - x[i], *box) : Vec3(x[j] - x[i]);
+      double dist = d.norm();
+      if (!std::isfinite(dist)) dist = d.stableNorm();
+      if (dist < best.distance) best = {dist, i, j};
+    }
+  return best;
 }
 
 }  // namespace granpack

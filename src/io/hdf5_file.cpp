@@ -1,9 +1,13 @@
 #include "io/hdf5_file.hpp"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cstring>
 
 #include "util/error.hpp"
 #include "util/huge_pages.hpp"
+#include "util/json.hpp"
 
 namespace granpack {
 namespace {
@@ -53,10 +57,17 @@ void write_attribute(hid_t obj, const std::string& key, const AttrValue& value, 
   if (attr.id < 0 || H5Awrite(attr.id, type, data) < 0) throw Error("cannot write attribute '" + key + "' in " + where);
 }
 
+// Reads one attribute into out. Only scalar numbers and strings belong to the schema: anything else (arrays,
+// compound types, ...), as foreign files carry, is skipped, so that the format check can say what the file is.
+// Every string kind h5py writes is read: fixed or variable length, ASCII or UTF-8, any padding.
 herr_t collect_attr(hid_t obj, const char* name, const H5A_info_t*, void* op) {
   auto* out = static_cast<Attributes*>(op);
   Handle attr{H5Aopen(obj, name, H5P_DEFAULT), H5Aclose};
   if (attr.id < 0) return -1;
+  Handle space{H5Aget_space(attr.id), H5Sclose};
+  if (space.id < 0) return -1;
+  const H5S_class_t shape = H5Sget_simple_extent_type(space.id);
+  if (!(shape == H5S_SCALAR || (shape == H5S_SIMPLE && H5Sget_simple_extent_npoints(space.id) == 1))) return 0;
   Handle type{H5Aget_type(attr.id), H5Tclose};
   const H5T_class_t cls = H5Tget_class(type.id);
   if (cls == H5T_FLOAT) {
@@ -64,22 +75,35 @@ herr_t collect_attr(hid_t obj, const char* name, const H5A_info_t*, void* op) {
     if (H5Aread(attr.id, H5T_NATIVE_DOUBLE, &d) < 0) return -1;
     out->set(name, d);
   } else if (cls == H5T_INTEGER) {
-    long long i;
-    if (H5Aread(attr.id, H5T_NATIVE_LLONG, &i) < 0) return -1;
-    out->set(name, AttrValue(std::int64_t(i)));
+    if (H5Tget_sign(type.id) == H5T_SGN_NONE && H5Tget_size(type.id) >= 8) {
+      unsigned long long u;
+      if (H5Aread(attr.id, H5T_NATIVE_ULLONG, &u) < 0) return -1;
+      if (u > 0x7fffffffffffffffULL) out->set(name, double(u));
+      else out->set(name, AttrValue(std::int64_t(u)));
+    } else {
+      long long i;
+      if (H5Aread(attr.id, H5T_NATIVE_LLONG, &i) < 0) return -1;
+      out->set(name, AttrValue(std::int64_t(i)));
+    }
   } else if (cls == H5T_STRING) {
+    Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
+    H5Tset_cset(mem.id, H5Tget_cset(type.id));  // ASCII or UTF-8 as stored: no conversion between them
     if (H5Tis_variable_str(type.id) > 0) {
       char* s = nullptr;
-      Handle mem{H5Tcopy(H5T_C_S1), H5Tclose};
       H5Tset_size(mem.id, H5T_VARIABLE);
       if (H5Aread(attr.id, mem.id, &s) < 0) return -1;
       out->set(name, AttrValue(std::string(s ? s : "")));
       H5free_memory(s);
     } else {
       const std::size_t n = H5Tget_size(type.id);
-      std::string s(n, '\0');
-      if (H5Aread(attr.id, type.id, s.data()) < 0) return -1;
+      if (n == 0 || n > (1u << 20)) return 0;  // not a schema string
+      H5Tset_size(mem.id, n + 1);
+      H5Tset_strpad(mem.id, H5T_STR_NULLTERM);
+      std::string s(n + 1, '\0');
+      if (H5Aread(attr.id, mem.id, s.data()) < 0) return -1;
       s.resize(std::strlen(s.c_str()));
+      if (H5Tget_strpad(type.id) == H5T_STR_SPACEPAD)
+        while (!s.empty() && s.back() == ' ') s.pop_back();
       out->set(name, AttrValue(s));
     }
   }
@@ -90,13 +114,30 @@ herr_t collect_attr(hid_t obj, const char* name, const H5A_info_t*, void* op) {
 
 void hdf5_quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
-H5Writer::H5Writer(const std::string& path) : out_(path) {
+void check_format(const Attributes& root, const std::string& path, const std::string& format,
+                  const std::string& what, std::int64_t version) {
+  const AttrValue* f = root.find("format");
+  if (!f || !std::holds_alternative<std::string>(*f) || std::get<std::string>(*f) != format)
+    throw Error("'" + path + "' is not a " + what + " (no format = " + format + ")");
+  const AttrValue* v = root.find("format_version");
+  if (!v || !std::holds_alternative<std::int64_t>(*v))
+    throw Error("'" + path + "': format_version is missing or not an integer");
+  if (std::get<std::int64_t>(*v) != version)
+    throw Error("'" + path + "': format_version " + std::to_string(std::get<std::int64_t>(*v)) +
+                " is not supported (this granpack reads version " + std::to_string(version) + ")");
+}
+
+H5Writer::H5Writer(const std::string& path) : out_(path, AtomicOutput::Mode::NameOnly) {
   hdf5_quiet();
   Handle fcpl{object_plist(H5P_FILE_CREATE), H5Pclose};
   Handle fapl{H5Pcreate(H5P_FILE_ACCESS), H5Pclose};
   H5Pset_libver_bounds(fapl.id, H5F_LIBVER_V18, H5F_LIBVER_V18);
-  file_ = H5Fcreate(out_.temp_path().c_str(), H5F_ACC_TRUNC, fcpl.id, fapl.id);
-  if (file_ < 0) throw Error("cannot create '" + path + "'");
+  // EXCL: created with O_EXCL on a name no one can predict, so no planted link is followed.
+  errno = 0;
+  file_ = H5Fcreate(out_.temp_path().c_str(), H5F_ACC_EXCL, fcpl.id, fapl.id);
+  if (file_ < 0)
+    throw Error("cannot create '" + path + "': the HDF5 library refused its temporary" +
+                (errno ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
 }
 
 H5Writer::~H5Writer() {
@@ -194,19 +235,49 @@ Attributes H5Reader::attributes(const std::string& object) const {
 }
 
 namespace {
+// What the schema's datasets may hold: the element class and size the caller reads.
+struct Expected {
+  H5T_class_t cls;
+  std::size_t size;
+  const char* name;
+};
+
 template <class T>
 std::vector<T> read_all(hid_t file, const std::string& path, const std::string& name, hid_t memtype,
-                        std::vector<hsize_t>& dims) {
+                        const Expected& want, std::vector<hsize_t>& dims) {
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) throw Error("'" + path + "': missing dataset '" + name + "'");
   Handle ds{H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose};
   if (ds.id < 0) throw Error("'" + path + "': cannot open dataset '" + name + "'");
+  {
+    Handle type{H5Dget_type(ds.id), H5Tclose};
+    if (H5Tget_class(type.id) != want.cls || H5Tget_size(type.id) != want.size)
+      throw Error("'" + path + "': dataset '" + name + "' is not " + want.name + " (not converted: a granpack file "
+                  "stores " + want.name + ")");
+  }
   Handle space{H5Dget_space(ds.id), H5Sclose};
   const int rank = H5Sget_simple_extent_ndims(space.id);
   if (rank < 1 || rank > 4) throw Error("'" + path + "': dataset '" + name + "' has an unexpected shape");
   dims.assign(rank, 0);
   H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
+  // Before allocating: the declared shape must fit in what the file can hold (its size; 1100x for
+  // compressed chunks, above deflate's largest ratio of ~1032), and no data may live outside the file.
+  Handle dcpl{H5Dget_create_plist(ds.id), H5Pclose};
+  const H5D_layout_t layout = H5Pget_layout(dcpl.id);
+  if (layout == H5D_VIRTUAL || H5Pget_external_count(dcpl.id) > 0)
+    throw Error("'" + path + "': dataset '" + name + "' keeps its data outside the file (not read)");
+  const bool filtered = layout == H5D_CHUNKED && H5Pget_nfilters(dcpl.id) > 0;
+  struct stat st {};
+  const double file_bytes = ::stat(path.c_str(), &st) == 0 ? double(st.st_size) : 0.0;
+  double declared = double(want.size);
   std::size_t count = 1;
-  for (auto d : dims) count *= d;
+  for (auto d : dims) {
+    declared *= double(d);
+    count *= std::size_t(d);
+  }
+  if (declared > (filtered ? 1100.0 : 1.0) * file_bytes)
+    throw Error("'" + path + "': dataset '" + name + "' declares " + format_double(declared) + " bytes, more than " +
+                (filtered ? "a compressed " : "") + "file of " + format_double(file_bytes) +
+                " bytes can hold (truncated or corrupt)");
   std::vector<T> data = huge_vector<T>(count);
   if (count > 0 && H5Dread(ds.id, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
     throw Error("'" + path + "': cannot read dataset '" + name + "' (truncated or corrupt)");
@@ -215,17 +286,17 @@ std::vector<T> read_all(hid_t file, const std::string& path, const std::string& 
 }  // namespace
 
 std::vector<double> H5Reader::doubles(const std::string& name, std::vector<hsize_t>& dims) const {
-  return read_all<double>(file_, path_, name, H5T_NATIVE_DOUBLE, dims);
+  return read_all<double>(file_, path_, name, H5T_NATIVE_DOUBLE, {H5T_FLOAT, 8, "float64"}, dims);
 }
 
 std::vector<std::int64_t> H5Reader::ints(const std::string& name) const {
   std::vector<hsize_t> dims;
-  return read_all<std::int64_t>(file_, path_, name, H5T_NATIVE_INT64, dims);
+  return read_all<std::int64_t>(file_, path_, name, H5T_NATIVE_INT64, {H5T_INTEGER, 8, "int64"}, dims);
 }
 
 std::vector<std::uint8_t> H5Reader::bytes(const std::string& name) const {
   std::vector<hsize_t> dims;
-  return read_all<std::uint8_t>(file_, path_, name, H5T_NATIVE_UINT8, dims);
+  return read_all<std::uint8_t>(file_, path_, name, H5T_NATIVE_UINT8, {H5T_INTEGER, 1, "uint8"}, dims);
 }
 
 }  // namespace granpack

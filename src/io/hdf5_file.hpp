@@ -58,6 +58,11 @@ class H5Reader {
   hid_t file_ = -1;
 };
 
+// The root's format and format_version must be the ones given (a string and the integer 1 today); throws
+// "'<path>' is not a <what> (...)" or names the unsupported version.
+void check_format(const Attributes& root, const std::string& path, const std::string& format,
+                  const std::string& what, std::int64_t version);
+
 // Call once before any HDF5 use: silences the library's own error printing.
 void hdf5_quiet();
 

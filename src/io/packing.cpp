@@ -29,9 +29,15 @@ double validate_packing(const Packing& p, const std::string& what, std::size_t m
     throw Error(what + ": " + std::to_string(p.size()) + " point(s); at least " + std::to_string(min_points) +
                 " needed");
   if (p.box && !(std::isfinite(*p.box) && *p.box > 0)) throw Error(what + ": box side must be positive and finite");
+  if (p.box && !(*p.box >= kMinBoxSide && *p.box <= kMaxBoxSide))
+    throw Error(what + ": box side " + format_double(*p.box) + " d is outside [1e-50, 1e50] d (limits that keep "
+                "distances and volumes representable)");
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.positions[i];
     if (!x.allFinite()) throw Error(what + ": point " + std::to_string(i) + " is not finite (NaN or inf)");
+    if (x.cwiseAbs().maxCoeff() > kMaxCoordinate)
+      throw Error(what + ": point " + std::to_string(i) + " has a coordinate beyond 1e50 d in magnitude (the limit "
+                  "that keeps squared distances representable)");
     if (p.box)
       for (int k = 0; k < 3; ++k)
         if (x[k] < 0 || x[k] >= *p.box)
@@ -81,19 +87,23 @@ void write_packing(const std::string& path, const Packing& p) {
 Packing read_packing(const std::string& path) {
   H5Reader r(path);
   const Attributes root = r.attributes("/");
-  if (!root.has("format") || root.get_string("format") != "granpack-packing")
-    throw Error("'" + path + "' is not a granpack packing (no format = granpack-packing)");
+  check_format(root, path, "granpack-packing", "granpack packing", 1);
   Packing p;
-  const std::string boundary = root.has("boundary") ? root.get_string("boundary") : "";
+  const AttrValue* b = root.find("boundary");
+  const std::string boundary = b && std::holds_alternative<std::string>(*b) ? std::get<std::string>(*b) : "";
   if (boundary == "periodic") {
-    p.box = root.get_double("box_side");
+    const AttrValue* side = root.find("box_side");
+    if (!side || !std::holds_alternative<double>(*side))
+      throw Error("'" + path + "': a periodic packing needs a float box_side attribute");
+    p.box = std::get<double>(*side);
   } else if (boundary != "bounded") {
     throw Error("'" + path + "': boundary must be 'periodic' or 'bounded'");
   }
   std::vector<hsize_t> dims;
   const std::vector<double> flat = r.doubles("/positions", dims);
   if (dims.size() != 2 || dims[1] != 3) throw Error("'" + path + "': /positions must be n x 3");
-  if (root.has("n") && root.get_double("n") != double(dims[0]))
+  if (root.has("n") && !(std::holds_alternative<std::int64_t>(*root.find("n")) &&
+                         std::get<std::int64_t>(*root.find("n")) == std::int64_t(dims[0])))
     throw Error("'" + path + "': attribute n disagrees with /positions (truncated?)");
   reserve_huge(p.positions, dims[0]);
   p.positions.resize(dims[0]);

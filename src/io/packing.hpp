@@ -17,6 +17,13 @@
 
 namespace granpack {
 
+// Limits every packing respects, so that differences, squared distances and box volumes are representable
+// doubles (beyond them a search cannot order pairs): |coordinate| <= kMaxCoordinate, periodic side in
+// [kMinBoxSide, kMaxBoxSide], all in d.
+constexpr double kMaxCoordinate = 1e50;
+constexpr double kMinBoxSide = 1e-50;
+constexpr double kMaxBoxSide = 1e50;
+
 struct Packing {
   Points positions;           // sphere centres, d = 1
   std::optional<double> box;  // periodic cube side (d); nullopt for a bounded sample
@@ -30,7 +37,7 @@ struct Packing {
 };
 
 // Checks what every analysis and writer relies on, throwing a one-line Error (prefixed with `what`):
-// at least `min_points` points, all finite, inside [0, L) when periodic, no two closer than 1e-12 L
+// at least `min_points` points, all finite and within the limits above, inside [0, L) when periodic, no two closer than 1e-12 L
 // (periodic images included; L is the bounding-box side when bounded). Returns the closest pair distance.
 double validate_packing(const Packing& p, const std::string& what, std::size_t min_points = 2);
 

@@ -1,5 +1,6 @@
 #include "io/text_packing.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -28,20 +29,52 @@ static std::vector<std::string> split_ws(const std::string& line) {
   return out;
 }
 
+// A control byte silently cuts a number short or hides what a line says: only TAB, and CR right before the
+// line's end (CRLF files), are whitespace. Returns the 1-based column of the first other one, 0 if none.
+static std::size_t control_byte_column(const std::string& line) {
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const unsigned char c = static_cast<unsigned char>(line[k]);
+    if (c == '\t' || (c == '\r' && k + 1 == line.size())) continue;
+    if (c < 0x20 || c == 0x7f) return k + 1;
+  }
+  return 0;
+}
+
+static bool is_integer_token(const std::string& t) {
+  std::size_t k = (t[0] == '-' || t[0] == '+') ? 1 : 0;
+  if (k == t.size() || t.size() - k > 18) return false;
+  for (; k < t.size(); ++k)
+    if (t[k] < '0' || t[k] > '9') return false;
+  return true;
+}
+
 Packing import_text(const std::string& path, const TextImportOptions& opt) {
   if (!(opt.diameter > 0)) throw UsageError("--diameter must be positive");
   if (opt.periodic_side && !(*opt.periodic_side > 0)) throw UsageError("--periodic L must be positive");
+  for (std::size_t k = 0; k < opt.columns.size(); ++k) {
+    if (opt.columns[k].empty()) throw UsageError("--columns: empty column name (position " + std::to_string(k + 1) + ")");
+    for (std::size_t m = 0; m < k; ++m)
+      if (opt.columns[m] == opt.columns[k]) throw UsageError("--columns: '" + opt.columns[k] + "' is named twice");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot read '" + path + "'");
   std::vector<std::string> columns = opt.columns;
   int ix = -1, iy = -1, iz = -1;
+  // Without --columns a 4-column file is taken as index x y z only if the first column holds distinct
+  // integers (checked once all lines are read): an x y z r file must not become (y, z, r) centres.
+  bool guessed_index = false;
+  std::vector<std::pair<long long, std::size_t>> index_values;  // (value, line)
   auto resolve = [&](std::size_t ncols, std::size_t lineno) {
     if (columns.empty()) {
-      if (ncols == 3) columns = {"x", "y", "z"};
-      else if (ncols == 4) columns = {"index", "x", "y", "z"};
-      else
+      if (ncols == 3) {
+        columns = {"x", "y", "z"};
+      } else if (ncols == 4) {
+        columns = {"index", "x", "y", "z"};
+        guessed_index = true;
+      } else {
         throw Error("'" + path + "' line " + std::to_string(lineno) + ": " + std::to_string(ncols) +
                     " columns; give --columns (e.g. id,x,y,z,r)");
+      }
     }
     for (std::size_t k = 0; k < columns.size(); ++k) {
       if (columns[k] == "x") ix = int(k);
@@ -50,12 +83,21 @@ Packing import_text(const std::string& path, const TextImportOptions& opt) {
     }
     if (ix < 0 || iy < 0 || iz < 0) throw UsageError("--columns must name x, y and z");
   };
+  const std::string not_an_index = " (4 columns are read as index x y z only when the first holds distinct "
+                                   "integers): give --columns, e.g. x,y,z,r";
   Packing p;
   std::string line;
   std::size_t lineno = 0;
   const double scale = 1.0 / opt.diameter;
   while (std::getline(in, line)) {
     ++lineno;
+    if (const std::size_t col = control_byte_column(line))
+      throw Error("'" + path + "' line " + std::to_string(lineno) + " column " + std::to_string(col) +
+                  ": control byte " + [&] {
+                    char hex[8];
+                    std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(line[col - 1]));
+                    return std::string(hex);
+                  }() + " (not a text packing?)");
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.resize(hash);
     const auto tok = split_ws(line);
@@ -64,6 +106,12 @@ Packing import_text(const std::string& path, const TextImportOptions& opt) {
     if (tok.size() != columns.size())
       throw Error("'" + path + "' line " + std::to_string(lineno) + ": expected " + std::to_string(columns.size()) +
                   " columns, found " + std::to_string(tok.size()) + " (truncated or malformed)");
+    if (guessed_index) {
+      if (!is_integer_token(tok[0]))
+        throw Error("'" + path + "' line " + std::to_string(lineno) + ": first column '" + tok[0].substr(0, 40) +
+                    "' is not an integer index" + not_an_index);
+      index_values.emplace_back(std::stoll(tok[0]), lineno);
+    }
     Vec3 x;
     const int idx[3] = {ix, iy, iz};
     for (int k = 0; k < 3; ++k) {
@@ -75,6 +123,14 @@ Packing import_text(const std::string& path, const TextImportOptions& opt) {
     }
     x *= scale;
     p.positions.push_back(x);
+  }
+  if (guessed_index) {
+    std::sort(index_values.begin(), index_values.end());
+    for (std::size_t k = 1; k < index_values.size(); ++k)
+      if (index_values[k].first == index_values[k - 1].first)
+        throw Error("'" + path + "' lines " + std::to_string(std::min(index_values[k - 1].second, index_values[k].second)) +
+                    " and " + std::to_string(std::max(index_values[k - 1].second, index_values[k].second)) +
+                    ": first column repeats the index " + std::to_string(index_values[k].first) + not_an_index);
   }
   if (p.positions.empty()) throw Error("'" + path + "': no points (empty or all comments)");
   if (opt.periodic_side) {

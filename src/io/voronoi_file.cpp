@@ -28,8 +28,7 @@ void write_voronoi(const std::string& path, const VoronoiFile& f) {
 VoronoiFile read_voronoi(const std::string& path) {
   H5Reader r(path);
   const Attributes root = r.attributes("/");
-  if (!root.has("format") || root.get_string("format") != "granpack-voronoi")
-    throw Error("'" + path + "' is not a granpack Voronoi file (no format = granpack-voronoi)");
+  check_format(root, path, "granpack-voronoi", "granpack Voronoi file", 1);
   VoronoiFile f;
   f.boundary = root.get_string("boundary");
   std::vector<hsize_t> dims;

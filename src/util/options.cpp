@@ -17,8 +17,12 @@ double parse_double(const std::string& text, const std::string& what) {
   char* end = nullptr;
   errno = 0;
   const double x = std::strtod(s, &end);
-  if (end == s || *end != '\0') throw UsageError(what + ": '" + text + "' is not a number");
-  if (!std::isfinite(x) || errno == ERANGE) throw UsageError(what + ": '" + text + "' is not a finite number");
+  if (end == s || *end != '\0' || std::size_t(end - s) != text.size())
+    throw UsageError(what + ": '" + printable(text) + "' is not a number");
+  // ERANGE is also set on underflow: a denormal (or a value that rounds to 0) is still a number.
+  if (errno == ERANGE && std::isinf(x))
+    throw UsageError(what + ": '" + printable(text) + "' is out of range (beyond +-1.8e308)");
+  if (!std::isfinite(x)) throw UsageError(what + ": '" + printable(text) + "' is not a finite number");
   return x;
 }
 
@@ -28,8 +32,9 @@ std::int64_t parse_int(const std::string& text, const std::string& what) {
   char* end = nullptr;
   errno = 0;
   const long long x = std::strtoll(s, &end, 10);
-  if (end == s || *end != '\0') throw UsageError(what + ": '" + text + "' is not an integer");
-  if (errno == ERANGE) throw UsageError(what + ": '" + text + "' is out of range");
+  if (end == s || *end != '\0' || std::size_t(end - s) != text.size())
+    throw UsageError(what + ": '" + printable(text) + "' is not an integer");
+  if (errno == ERANGE) throw UsageError(what + ": '" + printable(text) + "' is out of range");
   return x;
 }
 
@@ -159,6 +164,9 @@ std::uint64_t Options::get_seed(const std::string& name) const {
   const unsigned long long x = std::strtoull(s, &end, 10);
   if (end == s || *end != '\0' || errno == ERANGE)
     throw UsageError(name + ": '" + text + "' is not a non-negative integer");
+  // Stored as a signed 64-bit integer (HDF5 attribute, JSON): a larger seed could not be replayed.
+  if (x > 0x7fffffffffffffffULL)
+    throw UsageError(name + ": '" + text + "' is too large (seeds are 0 .. 2^63-1 = 9223372036854775807)");
   return x;
 }
 

@@ -35,7 +35,7 @@ class Options {
   std::optional<double> get_optional_double(const std::string& name) const;
   std::int64_t get_int(const std::string& name) const;
   std::int64_t get_int(const std::string& name, std::int64_t fallback) const;
-  std::uint64_t get_seed(const std::string& name) const;  // required, 0..2^64-1
+  std::uint64_t get_seed(const std::string& name) const;  // required, 0..2^63-1 (stored signed)
   std::vector<double> get_double_list(const std::string& name) const;  // "1.05,1.1"
 
  private:

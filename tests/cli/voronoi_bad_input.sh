@@ -26,7 +26,8 @@ expect_error "missing --out value" v.h5 "$GRANPACK" voronoi good.h5 --out
 expect_error "no input" v.h5 "$GRANPACK" voronoi --out v.h5
 expect_error "two inputs" v.h5 "$GRANPACK" voronoi good.h5 good.h5 --out v.h5
 expect_error "negative margin" v.h5 "$GRANPACK" voronoi small.h5 --out v.h5 --margin -1
-expect_error "zero margin" v.h5 "$GRANPACK" voronoi small.h5 --out v.h5 --margin 0
+# --margin 0 as in cna: every grain but the hull vertices (whose cells are unbounded) gets a cell
+expect_ok "zero margin" "$GRANPACK" voronoi small.h5 --out v0.h5 --margin 0
 expect_error "NaN margin" v.h5 "$GRANPACK" voronoi small.h5 --out v.h5 --margin nan
 expect_error "non-numeric margin" v.h5 "$GRANPACK" voronoi small.h5 --out v.h5 --margin two
 cp good.h5 same.h5

@@ -2,8 +2,10 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include "generate/poisson.hpp"
+#include "geometry/cell_grid.hpp"
 #include "io/packing.hpp"
 #include "io/text_packing.hpp"
 #include "util/error.hpp"
@@ -52,4 +54,54 @@ TEST_CASE("test_io_packing validation catches duplicates, images and NaN", "[io]
   CHECK_THROWS_AS(validate_packing(p, "t"), Error);
   p.positions.resize(1);
   CHECK_THROWS_AS(validate_packing(p, "t"), Error);
+}
+
+namespace {
+Packing import_string(const std::string& text, std::vector<std::string> columns = {}) {
+  {
+    std::ofstream f("test_io_text.txt", std::ios::binary);
+    f << text;
+  }
+  TextImportOptions t;
+  t.columns = std::move(columns);
+  return import_text("test_io_text.txt", t);
+}
+}  // namespace
+
+TEST_CASE("test_io_packing text: a first column is an index only when it holds distinct integers", "[io]") {
+  // x y z r must not become (y, z, r) centres: it asks for --columns.
+  CHECK_THROWS_WITH(import_string("0.5 0.5 0.5 0.5\n1.5 1.5 1.5 0.5\n"), Catch::Contains("not an integer index"));
+  CHECK_THROWS_WITH(import_string("1 0 0 0\n2 1 1 1\n1 2 2 2\n"), Catch::Contains("repeats the index 1"));
+  const Packing p = import_string("7 0 0 0\n3 1 1 1\n5 2 2 2\n");
+  REQUIRE(p.size() == 3);
+  CHECK(p.positions[1] == Vec3(1, 1, 1));
+  const Packing q = import_string("0.5 0.5 0.5 0.5\n1.5 1.5 1.5 0.5\n", {"x", "y", "z", "r"});
+  CHECK(q.positions[1] == Vec3(1.5, 1.5, 1.5));
+  CHECK_THROWS_AS(import_string("0 0 0 0\n1 1 1 1\n", {"x", "y", "z", "x"}), UsageError);
+}
+
+TEST_CASE("test_io_packing text: control bytes are refused, CRLF and TAB are whitespace", "[io]") {
+  CHECK_THROWS_WITH(import_string(std::string("0 0 0\n1.5\0" "7 1 1\n", 14)), Catch::Contains("control byte 0x00"));
+  CHECK_THROWS_WITH(import_string("0 0 0\n1\r1 1\n"), Catch::Contains("control byte 0x0d"));
+  const Packing p = import_string("0\t0\t0\r\n1\t1.25\t1\r\n");
+  REQUIRE(p.size() == 2);
+  CHECK(p.positions[1] == Vec3(1, 1.25, 1));
+  // A denormal is a number, not "not finite".
+  const Packing d = import_string("0 0 0\n1 1e-310 0\n");
+  CHECK(d.positions[1][1] == 1e-310);
+}
+
+TEST_CASE("test_io_packing coordinates whose squares overflow are refused, not searched forever", "[io]") {
+  // Before the limit, the closest-pair search doubled its radius forever: 1e160 squared is inf.
+  CHECK_THROWS_WITH(import_string("0 0 0\n1e160 0 0\n0 1 0\n"), Catch::Contains("beyond 1e50 d"));
+  Packing p;
+  p.box = 1e-300;
+  p.positions = {Vec3(0, 0, 0), Vec3(5e-301, 0, 0)};
+  CHECK_THROWS_WITH(validate_packing(p, "tiny"), Catch::Contains("outside [1e-50, 1e50]"));
+  // The search itself ends on such input: brute force past the reach of every pair.
+  const Points far = {Vec3(0, 0, 0), Vec3(1e200, 0, 0), Vec3(1e300, 1e300, 0)};
+  const ClosestPair c = closest_pair(far, std::nullopt);
+  CHECK(c.i == 0);
+  CHECK(c.j == 1);
+  CHECK(c.distance == 1e200);
 }

@@ -37,19 +37,33 @@ done
 for s in "${checks[@]}"; do
   "$here/sums.sh" check "$s"
 done
-# Temporaries a killed earlier attempt left beside the outputs (<file>.tmp.<pid>): never trusted, removed.
+# Temporaries a killed earlier attempt left beside the outputs (<file>.tmp.*): never trusted, removed.
 for f in "$stdout" "$timing" "$rusage" "$seal" "${sealed[@]}"; do
   [ -z "$f" ] || rm -f -- "$f".tmp.*
 done
 
-tmp_out=${stdout:+$stdout.tmp.$$}
-tmp_err=$(mktemp)
-cleanup() { rm -f "$tmp_err" ${tmp_out:+"$tmp_out"} ${rusage:+"$rusage.tmp.$$"}; }
+# Every temporary: beside its target, exclusive (mktemp's O_EXCL) under a name no one can predict
+# (<file>.tmp.<host>.<pid>.<random>), with the mode a plain create would give; a target that exists and is
+# not a regular file is refused (docs/io-rules.md).
+temps=()
+cleanup() { rm -f -- "${temps[@]}"; }
 trap cleanup EXIT
+temp_beside() {
+  if [ -L "$1" ] || { [ -e "$1" ] && [ ! -f "$1" ]; }; then
+    echo "job.sh: refusing to write $1: it exists and is not a regular file" >&2; exit 1
+  fi
+  tmp=$(mktemp -- "$1.tmp.${HOSTNAME//[^A-Za-z0-9-]/_}.$$.XXXXXXXXXXXXXXXX")
+  chmod "$(printf %o $((0666 & ~0$(umask))))" "$tmp"
+  temps+=("$tmp")
+}
 for f in "$stdout" "$timing" "$rusage" "$seal" "$allow"; do [ -z "$f" ] || mkdir -p "$(dirname "$f")"; done
+tmp_err=$(mktemp)
+temps+=("$tmp_err")
+tmp_out=
+if [ -n "$stdout" ]; then temp_beside "$stdout"; tmp_out=$tmp; fi
 
 timer=()
-[ -z "$rusage" ] || timer=(command time -f '%e\t%U\t%S\t%M' -o "$rusage.tmp.$$")
+if [ -n "$rusage" ]; then temp_beside "$rusage"; tmp_rusage=$tmp; timer=(command time -f '%e\t%U\t%S\t%M' -o "$tmp_rusage"); fi
 set +e
 if [ -n "$stdout" ]; then
   "${timer[@]}" "$@" > "$tmp_out" 2> >(tee "$tmp_err" >&2)
@@ -59,26 +73,28 @@ fi
 status=$?
 set -e
 wait  # the stderr tee
-if [ -n "$rusage" ] && [ -s "$rusage.tmp.$$" ]; then
+if [ -n "$rusage" ] && [ -s "$tmp_rusage" ]; then
   # GNU time prefixes a line when the command fails; the record is its last line.
-  { printf 'wall_s\tuser_s\tsys_s\tmax_rss_kb\n'; tail -n 1 "$rusage.tmp.$$"; } > "$rusage.tmp2.$$"
-  mv "$rusage.tmp2.$$" "$rusage"
+  temp_beside "$rusage"
+  { printf 'wall_s\tuser_s\tsys_s\tmax_rss_kb\n'; tail -n 1 "$tmp_rusage"; } > "$tmp"
+  mv -- "$tmp" "$rusage"
 fi
 if [ $status -ne 0 ] && [ -z "$allow" ]; then
   echo "job.sh: command failed with status $status: $*" >&2
   exit $status
 fi
 if [ -n "$allow" ]; then
-  "$here/status_json.py" "$status" "$tmp_err" > "$allow.tmp.$$"
-  mv "$allow.tmp.$$" "$allow"
+  temp_beside "$allow"
+  "$here/status_json.py" "$status" "$tmp_err" > "$tmp"
+  mv -- "$tmp" "$allow"
 fi
 
 if [ -n "$stdout" ]; then
   if [ -n "$timing" ] && [ $status -eq 0 ]; then
     "$here/split_json.py" "$tmp_out" "$stdout" "$timing"
   else
-    mv "$tmp_out" "$stdout"
-    [ -z "$timing" ] || { printf '{}\n' > "$timing.tmp.$$"; mv "$timing.tmp.$$" "$timing"; }
+    mv -- "$tmp_out" "$stdout"
+    [ -z "$timing" ] || { temp_beside "$timing"; printf '{}\n' > "$tmp"; mv -- "$tmp" "$timing"; }
   fi
 fi
 [ -z "$rusage" ] || [ -e "$rusage" ] || { echo "job.sh: GNU time wrote no record" >&2; exit 1; }

@@ -6,7 +6,7 @@ slash-separated paths (`claims/delta_rlp/estimate`). Values are LaTeX text, type
 paper needs (numbers carry no `$`).
 """
 import math
-import os
+import wf
 
 ESCAPES = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_", "{": r"\{",
            "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
@@ -102,11 +102,5 @@ class Macros:
 
 
 def write_atomic(path, text):
-    """Write text to path through a temporary beside it, so that no half-written file is ever read."""
-    d = os.path.dirname(path)
-    if d:
-        os.makedirs(d, exist_ok=True)
-    tmp = f"{path}.tmp.{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    """Write text to path through an exclusive temporary beside it, so that no half-written file is ever read."""
+    wf.write_text(path, text)

@@ -9,6 +9,8 @@ import json
 import os
 import sys
 
+import wf
+
 TIMING_SUFFIXES = ("_seconds", "_per_second")
 
 
@@ -48,11 +50,7 @@ def _dump(v):
 
 
 def _write(path, obj):
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    tmp = f"{path}.tmp.{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(_dump(obj) + "\n")
-    os.replace(tmp, path)
+    wf.write_text(path, _dump(obj) + "\n")
 
 
 if __name__ == "__main__":

@@ -6,6 +6,8 @@ import json
 import math
 import os
 import random
+import secrets
+import socket
 import sys
 
 NAN = float("nan")
@@ -55,11 +57,23 @@ def seal(sidecar, files):
 
 
 def write_text(path, text):
+    """Write text to path atomically and exclusively (docs/io-rules.md): a temporary beside it that no one can
+    predict, created with O_EXCL|O_NOFOLLOW, renamed over path only when complete; a path that exists and is
+    not a regular file is refused."""
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    tmp = f"{path}.tmp.{os.getpid()}"
-    with open(tmp, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    if os.path.islink(path) or (os.path.lexists(path) and not os.path.isfile(path)):
+        fail(f"refusing to write {path}: it exists and is not a regular file")
+    host = "".join(c if c.isalnum() or c == "-" else "_" for c in socket.gethostname())[:64] or "unknown"
+    tmp = f"{path}.tmp.{host}.{os.getpid()}.{secrets.token_hex(8)}"
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o666)
+    try:
+        with open(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.lexists(tmp):
+            os.unlink(tmp)
+        raise
 
 
 def read_json(path):

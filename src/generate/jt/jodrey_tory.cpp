@@ -83,7 +83,12 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   long sweeps_since_best = 0;
   bool contracting = false;
   long sweeps = 0;
+  bool sweep_limit = false;
   while (true) {
+    if (params.max_sweeps > 0 && sweeps >= params.max_sweeps) {
+      sweep_limit = true;
+      break;
+    }
     if (!list.covers(x, d_out)) {
       for (auto& p : x) p = wrap(p, L);
       sort_spatially(x, origin, L, d_out + skin);
@@ -127,6 +132,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   r.crystalline_fraction = *out.box > 2 * kCnaDefaultCutoff ? crystalline_fraction(out, kCnaDefaultCutoff)
                                                             : std::numeric_limits<double>::quiet_NaN();
   r.contracted = contracting;
+  r.sweep_limit = sweep_limit;
   r.list_builds = list.builds();
 
   out.provenance = base_provenance("jt");
@@ -142,6 +148,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
                      "/ 2; all pushes of a sweep from the same configuration, summed per sphere (Jacobi)");
   out.provenance.set("verlet_skin", skin);
   out.provenance.set("rng", "xoshiro256** seeded by splitmix64; uniform = (u64 >> 11) * 2^-53");
+  if (params.max_sweeps > 0) out.provenance.set("max_sweeps", static_cast<long long>(params.max_sweeps));
   out.summary.set("packing_fraction", r.packing_fraction);
   out.summary.set("iterations", static_cast<long long>(sweeps));
   out.summary.set("min_distance", r.min_distance);
@@ -150,6 +157,7 @@ JtResult generate_jt(const JtParameters& params, const std::function<void(const 
   out.summary.set("n", static_cast<long long>(n));
   out.summary.set("crystalline_fraction", r.crystalline_fraction);
   out.summary.set("contracted", contracting ? 1 : 0);
+  if (params.max_sweeps > 0) out.summary.set("stop_reason", sweep_limit ? "sweep_limit" : "no_overlap");
   return r;
 }
 

@@ -40,6 +40,7 @@ struct JtParameters {
   std::uint64_t seed = 0;
   double contraction = kJtDefaultContraction;            // C, 0 < C < 1
   double initial_fraction = kJtDefaultInitialFraction;   // PHI0, 0 < PHI0 <= 1
+  long max_sweeps = 0;  // stop after this many sweeps (0: no cap), the packing rescaled as it stands
 };
 
 // What an observer sees after each sweep (for progress reports).
@@ -59,6 +60,7 @@ struct JtResult {
   // from analyze/cna.hpp; NaN when the box is too narrow for that cutoff (N below ~20).
   double crystalline_fraction = 0;
   bool contracted = true;
+  bool sweep_limit = false;  // stopped by max_sweeps with overlaps left (rescaled away: less dense)
   std::size_t list_builds = 0;
 };
 

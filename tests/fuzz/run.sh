@@ -1,0 +1,42 @@
+#!/bin/bash
+# Fuzzing (ctest label slow): builds the libFuzzer targets with clang in a build folder of their own (BUILD),
+# then runs each for FUZZ_SECONDS (default 120) from the bad-input corpus (tests/cli/bad_input: the text files
+# and the HDF5 files make_hdf5.py writes). A crash, sanitizer report, leak or hang fails the test and leaves
+# its input in BUILD/crashes/: a defect of granpack becomes a case of tests/cli/bad_input/cases.tsv once
+# fixed; one inside libhdf5 itself is a documented limit (docs/io-rules.md).
+# usage: run.sh SOURCE_DIR BUILD
+set -uo pipefail
+src=$1 build=$2
+seconds=${FUZZ_SECONDS:-120}
+command -v clang++ > /dev/null || { echo "fuzz: clang++ not found (environment/debian-packages.txt)" >&2; exit 1; }
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DGRANPACK_FUZZ=ON -DBUILD_TESTING=OFF > "$build.configure.log" 2>&1 \
+  || { cat "$build.configure.log" >&2; exit 1; }
+cmake --build "$build" --target fuzz_text_import fuzz_hdf5_read -j2 > "$build.build.log" 2>&1 \
+  || { tail -30 "$build.build.log" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/text" "$work/hdf5" "$work/run" "$build/crashes"
+# The text target reads its options from the first byte: seed with each file under two option sets.
+for f in "$src"/tests/cli/bad_input/text/*; do
+  printf '\0' | cat - "$f" > "$work/text/bounded_$(basename "$f")"
+  printf '\1' | cat - "$f" > "$work/text/periodic_$(basename "$f")"
+done
+/usr/bin/python3 "$src/tests/cli/bad_input/make_hdf5.py" "$work/hdf5" || { echo "fuzz: make_hdf5.py failed" >&2; exit 1; }
+status=0
+cd "$work/run"
+for target in fuzz_text_import:text fuzz_hdf5_read:hdf5; do
+  exe=${target%%:*} seeds=$work/${target##*:}
+  echo "fuzz: $exe for ${seconds}s from $(ls "$seeds" | wc -l) seeds"
+  # detect_leaks: libhdf5 keeps global state to the end of the process.
+  ASAN_OPTIONS=detect_leaks=0 "$build/fuzz/$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+    -artifact_prefix="$build/crashes/$exe-" -print_final_stats=1 "$seeds" > "$work/$exe.log" 2>&1
+  rc=$?
+  grep -E '^(stat::number_of_executed_units|stat::new_units_added)' "$work/$exe.log" | sed "s/^/fuzz: $exe /"
+  if [ $rc -ne 0 ]; then
+    echo "FAIL: $exe (exit $rc); input saved under $build/crashes/:" >&2
+    grep -E 'ERROR|SUMMARY|#[0-9]+ 0x' "$work/$exe.log" | head -20 >&2
+    status=1
+  fi
+done
+exit $status
