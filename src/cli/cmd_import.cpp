@@ -11,10 +11,11 @@ namespace granpack {
 
 int cmd_import(int argc, char** argv) {
   Options o("granpack import FILE --out F.h5 (--periodic L | --bounded) [--diameter D] [--columns LIST] [--wrap] [--json]",
-            "Read whitespace-separated sphere centres ('#' starts a comment). 3 columns are x y z, 4 are\n"
-            "index x y z; other layouts need --columns. L and D are in the file's units; the stored packing has\n"
-            "d = 1. Overlaps are reported (min_distance), not rejected; duplicates, NaN and points outside a\n"
-            "periodic box are errors.");
+            "Read whitespace-separated sphere centres ('#' starts a comment; TAB and CRLF are fine, other control\n"
+            "bytes are errors). 3 columns are x y z, 4 are index x y z when the first holds distinct integers;\n"
+            "other layouts need --columns. L and D are in the file's units; the stored packing has d = 1, with\n"
+            "coordinates up to 1e50 d in magnitude and a periodic side in [1e-50, 1e50] d. Overlaps are reported\n"
+            "(min_distance), not rejected; duplicates, NaN and points outside a periodic box are errors.");
   o.positional("FILE", "text file of sphere centres")
       .value("--out", "F.h5", "output packing (written atomically)")
       .value("--periodic", "L", "periodic cube of side L (file units); points must lie in [0, L)")

@@ -10,6 +10,9 @@ cp "$CORPUS"/text/* .
 "$GRANPACK" import good.txt --periodic 5 --out good.h5 || fail "setup: good.h5"
 for i in 0 1 2; do for j in 0 1 2; do for k in 0 1 2; do echo "$i.1 $j.1 $k.1"; done; done; done > lattice.txt
 "$GRANPACK" import lattice.txt --bounded --out bounded.h5 || fail "setup: bounded.h5"
+# 512 grains, 64 of them 2 d inside the hull: a cutoff of 30 d reaches them all, but the run is short.
+for i in 0 1 2 3 4 5 6 7; do for j in 0 1 2 3 4 5 6 7; do for k in 0 1 2 3 4 5 6 7; do echo "$i $j $k"; done; done; done > l8.txt
+"$GRANPACK" import l8.txt --bounded --out dense.h5 || fail "setup: dense.h5"
 ln -s good.h5 link.h5
 ln good.h5 hard.h5
 mkfifo fifo
