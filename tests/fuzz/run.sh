@@ -38,7 +38,9 @@ for target in fuzz_text_import:text: fuzz_hdf5_read:hdf5:-fork=1:-ignore_crashes
   ASAN_OPTIONS=detect_leaks=0 "$build/fuzz/$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
     "${extra[@]}" -artifact_prefix="$build/crashes/$exe-" -print_final_stats=1 "$seeds" > "$work/$exe.log" 2>&1
   rc=$?
-  grep -E '^(stat::number_of_executed_units|stat::new_units_added)' "$work/$exe.log" | sed "s/^/fuzz: $exe /"
+  # Final statistics (fork mode: its last status line, with the count of ignored timeouts and crashes).
+  grep -E '^(stat::number_of_executed_units|stat::new_units_added)|^#[0-9]+: cov' "$work/$exe.log" | tail -2 \
+    | sed "s/^/fuzz: $exe /"
   if [ $rc -ne 0 ]; then
     echo "FAIL: $exe (exit $rc); input saved under $build/crashes/:" >&2
     grep -E 'ERROR|SUMMARY|#[0-9]+ 0x' "$work/$exe.log" | head -20 >&2
