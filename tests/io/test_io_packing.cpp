@@ -1,9 +1,11 @@
 // io/: HDF5 round trip is exact and byte-reproducible; validation rejects what analyses cannot trust.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
 
+#include "analyze/voronoi_summary.hpp"
 #include "generate/poisson.hpp"
 #include "geometry/cell_grid.hpp"
 #include "io/packing.hpp"
@@ -104,4 +106,15 @@ TEST_CASE("test_io_packing coordinates whose squares overflow are refused, not s
   CHECK(c.i == 0);
   CHECK(c.j == 1);
   CHECK(c.distance == 1e200);
+}
+
+TEST_CASE("test_io_packing undefined k is stored as NaN, as JSON has null", "[io]") {
+  // Equal cells (a perfect crystal): the fit's k is infinite; the stored attribute must not say inf.
+  VoronoiCells cells;
+  cells.volume.assign(8, 0.7071067811865476);
+  cells.has_cell.assign(8, 1);
+  const Attributes a = summary_attributes(summarize_voronoi(cells));
+  for (const char* key : {"k_moment", "chi_moment", "k_mle", "chi_mle", "entropy_moment", "entropy_mle"})
+    CHECK(std::isnan(a.get_double(key)));
+  CHECK(a.get_double("sigma_v") == 0);
 }
