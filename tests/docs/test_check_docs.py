@@ -15,7 +15,7 @@ DOC = """# Title
 ## A heading, with punctuation
 
 [good](other.md) [good anchor](#a-heading-with-punctuation) [web](https://example.org/x.md)
-[dead](missing.md) [dead anchor](other.md#nowhere) [pending](docs/io-rules.md)
+[dead](missing.md) [dead anchor](other.md#nowhere) [pending](docs/pending.md)
 
     granpack cna F.h5 --cutoff 1.255 --json
     build/bin/granpack generate ls --n 10 --growth-rate 1 --no-such-ls-option
@@ -29,6 +29,7 @@ Inline: `granpack voronoi F.h5 --margin 2`, `granpack cna F.h5 --bogus`, `granpa
 
 
 def main(granpack):
+    check_docs.PENDING = {"docs/pending.md"}  # a document another branch brings: tolerated while absent
     with tempfile.TemporaryDirectory() as root:
         for path, text in {"README.md": DOC, "other.md": "# Other\n", "Makefile": "test: build\n\t@true\nbuild:\n",
                            "paper/Makefile": "all:\n", "fake_snakemake": "#!/bin/sh\nprintf 'figures\\npaper\\n'\n"}.items():

@@ -15,8 +15,12 @@ case $cmd in
       [ -f "$f" ] || { echo "sums.sh: $f: no such file to seal" >&2; exit 1; }
     done
     mkdir -p "$(dirname "$sums")"
-    sha256sum -- "$@" > "$sums.tmp.$$"
-    mv "$sums.tmp.$$" "$sums"
+    # exclusive, unpredictable temporary beside the sidecar (mktemp: O_EXCL), as job.sh's; removed on failure
+    tmp=$(mktemp -- "$sums.tmp.${HOSTNAME//[^A-Za-z0-9-]/_}.$$.XXXXXXXXXXXXXXXX")
+    trap 'rm -f -- "$tmp"' EXIT
+    sha256sum -- "$@" > "$tmp"
+    mv -T -- "$tmp" "$sums"
+    trap - EXIT
     ;;
   check)
     bad=0
