@@ -267,7 +267,7 @@ def main():
                   {os.path.relpath(t, "results") for t in set(tables) | made if t.startswith("results/")})
         rc = snakemake(redo, profile, a.jobs, sorted(made), os.path.join(scratch, "tables.log"),
                        ["--allowed-rules", "aggregate_static", "aggregate_global", "aggregate_volumes",
-                        "aggregate_stability", "precision", "paper_numbers"])
+                        "aggregate_stability", "precision", "paper_numbers", "claims_calibration"])
         for t in tables:
             p = os.path.join(redo, t)
             ok = os.path.isfile(p) and sha256(p) == manifest[t]
