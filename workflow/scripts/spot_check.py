@@ -7,7 +7,6 @@ analyses and hashed the same way. One line per item, then a verdict; exit 1 on a
 the run cannot be judged (made by other code, or no manifest).
 usage: spot_check.py [--run RESULTS] [--n N] [--seed S] [--item STEM]... [--profile P] [--jobs J] [--keep]"""
 import argparse
-import hashlib
 import os
 import random
 import re
@@ -16,6 +15,10 @@ import subprocess
 import sys
 import tempfile
 from collections import defaultdict
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare_manifest  # noqa: E402
+import wf  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 # What makes a run's bytes: a run made where any of these differ is not judged.
@@ -35,14 +38,6 @@ def say(line):
 def refuse(why):
     print(f"spot-check: cannot judge this run: {why}", file=sys.stderr)
     sys.exit(2)
-
-
-def sha256(path):
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def git(*args, cwd=REPO):
@@ -89,12 +84,7 @@ def read_manifest(root):
     path = os.path.join(root, "results", "MANIFEST.sha256")
     if not os.path.isfile(path):
         refuse(f"no {path}")
-    out = {}
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            digest, _, name = line.rstrip("\n").partition("  ")
-            out[name] = digest
-    return out
+    return compare_manifest.read_manifest(path)
 
 
 def items_of(manifest):
@@ -249,7 +239,7 @@ def main():
         rc = snakemake(regen, profile, a.jobs, targets, os.path.join(scratch, "regenerate.log"))
         for i in chosen:
             wrong = [f for f in files[i] if not os.path.isfile(os.path.join(regen, f))
-                     or sha256(os.path.join(regen, f)) != manifest[f]]
+                     or wf.sha256_file(os.path.join(regen, f)) != manifest[f]]
             if wrong:
                 bad.append(i)
             say(f"{'MISMATCH' if wrong else 'ok':8s} {kinds[i]:16s} {i}: {len(files[i])} files"
@@ -270,7 +260,7 @@ def main():
                         "aggregate_stability", "precision", "paper_numbers", "claims_calibration"])
         for t in tables:
             p = os.path.join(redo, t)
-            ok = os.path.isfile(p) and sha256(p) == manifest[t]
+            ok = os.path.isfile(p) and wf.sha256_file(p) == manifest[t]
             if not ok:
                 bad.append(t)
             say(f"{'ok' if ok else 'MISMATCH':8s} {'table':16s} {t}: recomputed from the run's analyses")
