@@ -5,6 +5,8 @@
 #include <fstream>
 #include <optional>
 
+#include <unistd.h>
+
 #include "analyze/voronoi_summary.hpp"
 #include "generate/poisson.hpp"
 #include "geometry/cell_grid.hpp"
@@ -59,14 +61,20 @@ TEST_CASE("test_io_packing validation catches duplicates, images and NaN", "[io]
 }
 
 namespace {
+// ctest runs test cases as parallel processes in one folder: a file name of this process's own.
 Packing import_string(const std::string& text, std::vector<std::string> columns = {}) {
+  const std::string path = "test_io_text." + std::to_string(::getpid()) + ".txt";
   {
-    std::ofstream f("test_io_text.txt", std::ios::binary);
+    std::ofstream f(path, std::ios::binary);
     f << text;
   }
   TextImportOptions t;
   t.columns = std::move(columns);
-  return import_text("test_io_text.txt", t);
+  struct Remove {
+    std::string path;
+    ~Remove() { std::remove(path.c_str()); }
+  } remove{path};
+  return import_text(path, t);
 }
 }  // namespace
 
