@@ -20,6 +20,7 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
 import paper_branches as br  # noqa: E402
 import paper_calibration as pcal  # noqa: E402
+import paper_calibration_values as pcv  # noqa: E402
 import paper_claims as pc  # noqa: E402
 import paper_rules  # noqa: E402
 import paper_latex as tex  # noqa: E402
@@ -302,7 +303,8 @@ class Fixtures(unittest.TestCase):
 
     def test_poisson_with_two_replicates_uses_student_t(self):
         # k = 5.753 from two replicates whose bootstrap se is 0.038 (this project's smoke run): t = 3.1 with one
-        # degree of freedom is as likely as z = 1.3, which agrees; the naive z = 4.4 would have said "not".
+        # degree of freedom is as likely as z = 1.3, which agrees; the naive z = 4.4 would have said "not". Agreeing
+        # is only "partly": its 90% t interval, 5.753 +- 6.31 * 0.054, is far wider than 1% of 5.586.
         def two(r):
             if r["series"] == "poisson":
                 r.update(k_moment="5.7525", k_moment_se="0.0379", replicates="2",
@@ -310,8 +312,9 @@ class Fixtures(unittest.TestCase):
             return r
         with tempfile.TemporaryDirectory() as d:
             res = {r.id: r for r in pc.evaluate(pc.Data(self.rewrite(d, "points", two)))}
-        self.assertEqual(res["k_poisson"].verdict, pc.REPRODUCED)
+        self.assertEqual(res["k_poisson"].verdict, pc.PARTLY)
         self.assertEqual(res["k_poisson"].numbers["z"], "1.3")
+        self.assertIn("not inside +-1%", res["k_poisson"].reason)
 
     def test_untestable_claims_are_counted(self):
         with tempfile.TemporaryDirectory() as d:
@@ -510,6 +513,97 @@ class Calibration(unittest.TestCase):
         self.assertAlmostEqual(hi, 1.959963985 ** 2 / (200 + 1.959963985 ** 2), delta=1e-9)  # exact for k = 0
         lo, hi = pcal.wilson(100, 200)
         self.assertAlmostEqual(0.5 - lo, hi - 0.5, delta=1e-12)
+
+
+class ValueRules(unittest.TestCase):
+    """The equivalence rules: "reproduced" needs the claim shown within its margin, not only not rejected."""
+
+    @staticmethod
+    def glob(rows):
+        keys = ("n", "rate", "runs", "rho", "rho_se", "sigma_over_sqrt_n", "sigma_over_sqrt_n_se", "k_glob_per_grain",
+                "k_glob_per_grain_se", "chi_glob", "chi_glob_se")
+        return pcv.Synthetic({"points": [], "global": [dict(zip(keys, r)) for r in rows]})
+
+    def collapse(self, a, rel_se):
+        # sigma_v(N)/sqrt(N) = 0.02 N^a exactly, at two rates, N = 200, 1000, 10^4, relative errors rel_se.
+        rows = [(n, g, 100, 0.6, 0.001, 0.02 * n ** a, 0.02 * n ** a * rel_se, None, None, None, None)
+                for g in (0.1, 0.01) for n in (200, 1000, 10000)]
+        return pc.claim_collapse(self.glob(rows))
+
+    def test_collapse_needs_the_drift_bounded(self):
+        self.assertEqual(self.collapse(0.0, 0.01).verdict, pc.REPRODUCED)
+        # Exact N^0.05: |a| + 1.645 se = 0.05 + 0.006 lies outside +-0.05, though chi^2 would reject it anyway.
+        self.assertEqual(self.collapse(0.05, 0.01).verdict, pc.NOT)
+        # With 10% errors no drift is seen (chi^2 = 0) but none is excluded: se(a) = 0.1 * sqrt(2 / Sxx) ~ 0.054.
+        loose = self.collapse(0.0, 0.10)
+        self.assertEqual(loose.verdict, pc.PARTLY)
+        self.assertIn("times the runs", loose.reason)
+
+    def test_drift_exponent_is_exact_on_a_power_law(self):
+        rows = [dict(n=n, sigma_over_sqrt_n=3.0 * n ** -0.2, sigma_over_sqrt_n_se=0.03 * n ** -0.2)
+                for n in (200, 500, 1000)]
+        a, se = pc.drift_exponent(rows)
+        self.assertAlmostEqual(a, -0.2, delta=1e-12)
+        # se = 0.01 / sqrt(sum (ln N - mean)^2) with equal weights
+        xs = [math.log(n) for n in (200, 500, 1000)]
+        m = sum(xs) / 3
+        self.assertAlmostEqual(se, 0.01 / math.sqrt(sum((x - m) ** 2 for x in xs)), delta=1e-12)
+
+    def test_kglob_peak_must_stand_above_both_ends(self):
+        def rows(values, se):
+            return [(1000, 0.1, 60, rho, 0.001, None, None, v, se, None, None)
+                    for rho, v in zip((0.58, 0.60, 0.62, 0.64, 0.66), values)]
+        clear = pc.claim_kglob_peak(self.glob(rows((1.0, 1.1, 1.2, 1.5, 1.1), 0.05)))
+        self.assertEqual(clear.verdict, pc.REPRODUCED)
+        # The same argmax within noise of the ends: (1.02 - 1.0) / hypot(0.05, 0.05) = 0.3 errors.
+        flat = pc.claim_kglob_peak(self.glob(rows((1.0, 1.01, 1.0, 1.02, 1.0), 0.05)))
+        self.assertEqual(flat.verdict, pc.PARTLY)
+        self.assertIn("a clear peak needs", flat.reason)
+
+
+class ValueCalibration(unittest.TestCase):
+    """The value and shape rules on the fixture's layout and errors, 200 seeded draws per family."""
+
+    @classmethod
+    def setUpClass(cls):
+        import random
+        import zlib
+        data = pc.Data(FIXTURES)
+        cls.cal = dict(pc.RULES["calibration"], simulations=200)
+        cls.rows = []
+        for cid in pcv.RULES:
+            rng = random.Random(cls.cal["seed"] * 1000003 + zlib.crc32(cid.encode()))
+            cls.rows += pcv.calibrate(cid, data, cls.cal, rng, 200)
+        cls.summaries = pcal.summaries(cls.rows, cls.cal)
+
+    def test_every_value_rule_is_calibrated(self):
+        self.assertEqual(set(self.summaries), set(pcv.RULES))
+        families = {(r["rule"], r["family"]) for r in self.rows}
+        self.assertIn(("collapse", "off:drift_up"), families)
+        self.assertIn(("k_jammed_range", "holds:high"), families)
+
+    def test_false_claims_are_rarely_reproduced(self):
+        for r in self.rows:
+            if r["family"].startswith("off:"):
+                self.assertLessEqual(r["reproduced"], 0.10, (r["rule"], r["family"]))
+
+    def test_true_claims_are_found_on_the_fixture(self):
+        # The fixture's errors are small: each rule but the peak shows its claim when it holds. The peak planted
+        # by the calibration (a fifth of the level) is 2-3 fixture errors high, short of a clear one.
+        for cid in ("k_poisson", "k_jammed_range", "collapse"):
+            self.assertGreaterEqual(self.summaries[cid].power, 0.70, cid)
+            self.assertIsNone(self.summaries[cid].cap, cid)
+        self.assertTrue(self.summaries["kglob_peak"].cap.startswith("capped at partly"))
+
+    def test_old_collapse_rule_would_fail_its_calibration(self):
+        # The chi^2 rule alone (now the "partly" level) says "consistent" under a drift of N^0.05 whenever the
+        # errors hide it: at 10% errors per point it passes nearly always.
+        rng = __import__("random").Random(3)
+        rows = []
+        for _ in range(200):
+            vals = [(0.02 * n ** 0.05 * (1 + 0.1 * rng.gauss(0, 1)), 0.02 * n ** 0.05 * 0.1) for n in (200, 500, 1000)]
+            rows.append(st.consistency(vals)[3] >= pc.COLLAPSE_P)
+        self.assertGreater(sum(rows) / len(rows), 0.9)
 
 
 class Formatting(unittest.TestCase):

@@ -52,7 +52,11 @@ values:
   jammed_k: [11.0, 15.0]       # "between 11 and 15 when jammed"
   k_range: [9.0, 25.0]         # "9 <= k <= 25" (k-gamma fits of refs. AsteEPL07, AsteKGammaPRE08)
   ks_max: 0.02                 # a k-gamma fit is good when its Kolmogorov-Smirnov distance is at most this
-  collapse_p: 0.01             # sigma_v(N)/sqrt(N) collapses at a rate when the chi^2 test across N gives p >= this
+  collapse_p: 0.01             # sigma_v(N)/sqrt(N) is consistent with one value at a rate when the chi^2 test
+                               # across N gives p >= this (enough for "partly": consistency is not collapse)
+  collapse_drift: 0.05         # ... and collapses ("reproduced") when the 90% interval of the exponent a of a
+                               # drift N^a lies inside +-this (equivalence: two one-sided 5% tests); N^0.05 is a
+                               # 22% change over N = 200..10^4, what the original's figure would show
   share_reproduced: 0.8        # share of points (rates, cutoffs, samples) that must pass for "reproduced"
   share_partly: 0.5            # ... for "partly"
   dense_from: 0.60             # the dense branch whose compactivity is extrapolated to zero
@@ -95,3 +99,18 @@ calibration:
   seed: 12
   max_false_reproduced: 0.05   # a rule that says "reproduced" more often under a smooth null is capped at "partly"
   min_power: 0.8               # ... and so is one that finds the original's change less often than this
+  # The other calibrated rules (paper_calibration_values.py): the claim's negation by a stated margin (nulls:
+  # "reproduced" there is false) and the claim holding (alternatives: "reproduced" there is the power), each on
+  # the run's own points and errors. Fixed 2026-12-18 from the claims' words, before the default run of these
+  # rules was read.
+  claims:
+    # k of Poisson points: 1% off Gilbert's value (values.poisson_rel_tol) against exactly his value.
+    k_poisson: {nulls: {low: 5.53014, high: 5.64186}, alternatives: {exact: 5.586}}
+    # Every jammed LS point's k one unit outside [11, 15] against half a unit inside either edge.
+    k_jammed_range: {nulls: {below: 10.0, above: 16.0}, alternatives: {low: 11.5, high: 14.5}}
+    # sigma_v(N)/sqrt(N) drifting as N^(+-values.collapse_drift) from each rate's own mean, against N^0.
+    collapse: {}
+    # Global k per grain with no peak (flat at the run's mean, and the run's own weighted line) against a peak
+    # at the middle of the RCP interval: a tent on the flat level, `size` times it high, falling to the level at
+    # the sampled densities' ends (the original: "a clear peak at the RCP limit").
+    kglob_peak: {size: 0.2}

@@ -18,14 +18,17 @@ rule paper:
 
 
 rule claims_calibration:
-    """How often each transition rule says "reproduced" under smooth nulls, and finds the original's change, on
-    this run's own points and errors (paper_calibration.py; a table like every table: in the manifest)."""
+    """How often each claim rule says "reproduced" when its claim is false (smooth nulls, stated margins), and
+    when it holds, on this run's own points and errors (paper_calibration.py; a table like every table: in the
+    manifest)."""
     input:
         points=rules.aggregate_static.output.points,
-        sums=sums("tables", "points"),
+        glob=rules.aggregate_global.output.table,
+        sums=[sums("tables", "points"), sums("tables", "global")],
         rules=CLAIM_RULES,
-        code=[f"workflow/scripts/{m}.py" for m in ("paper_calibration", "paper_claims", "paper_branches",
-                                                   "paper_stats", "paper_rules", "paper_latex", "paper_tsv")],
+        code=[f"workflow/scripts/{m}.py" for m in ("paper_calibration", "paper_calibration_values", "paper_claims",
+                                                   "paper_branches", "paper_stats", "paper_rules", "paper_latex",
+                                                   "paper_tsv")],
     output:
         table="results/tables/claims_calibration.tsv",
         sidecar=sums("tables", "claims_calibration"),
@@ -35,7 +38,8 @@ rule claims_calibration:
         python=PYTHON,
     shell:
         "(workflow/scripts/sums.sh check {input.sums}"
-        " && {params.python} {input.code[0]} --points {input.points} --rules {input.rules} --out {output.table}"
+        " && {params.python} {input.code[0]} --points {input.points} --global {input.glob} --rules {input.rules}"
+        " --out {output.table}"
         " && workflow/scripts/sums.sh seal {output.sidecar} {output.table}) 2> {log}"
 
 
@@ -51,7 +55,8 @@ rule paper_claims:
         + [s for f in FIGURES if "claims" in FIGS[f] for s in figure_sums(f)],
         # A shell rule: snakemake reruns it on a changed estimator or verdict rule only if the code is an input.
         code=[f"workflow/scripts/{m}.py" for m in ("paper_claims", "paper_stats", "paper_latex", "paper_tsv",
-                                                   "paper_rules", "paper_branches")],
+                                                   "paper_rules", "paper_branches", "paper_calibration",
+                                                   "paper_calibration_values")],
         rules=CLAIM_RULES,
     output:
         PAPER_CLAIMS,

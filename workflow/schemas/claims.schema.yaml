@@ -20,6 +20,17 @@ $defs:
     items: {type: array, items: {$ref: "#/$defs/branch"}, minItems: 2, maxItems: 2}
   positive: {type: number, exclusiveMinimum: 0}
   count: {type: integer, minimum: 1}
+  level_map:
+    type: object
+    minProperties: 1
+    additionalProperties: {$ref: "#/$defs/positive"}
+  levels:
+    type: object
+    additionalProperties: false
+    required: [nulls, alternatives]
+    properties:
+      nulls: {$ref: "#/$defs/level_map"}
+      alternatives: {$ref: "#/$defs/level_map"}
   transition:
     type: object
     additionalProperties: false
@@ -84,7 +95,7 @@ properties:
     type: object
     additionalProperties: false
     required: [poisson_k, poisson_rel_tol, z_agree, z_near, linear_r2, jammed_k, k_range, ks_max, collapse_p,
-               share_reproduced, share_partly, dense_from, experiment_z, fcc, ls_range, range_tol]
+               collapse_drift, share_reproduced, share_partly, dense_from, experiment_z, fcc, ls_range, range_tol]
     properties:
       poisson_k: {$ref: "#/$defs/positive"}
       poisson_rel_tol: {$ref: "#/$defs/probability"}
@@ -95,6 +106,7 @@ properties:
       k_range: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
       ks_max: {$ref: "#/$defs/probability"}
       collapse_p: {$ref: "#/$defs/probability"}
+      collapse_drift: {$ref: "#/$defs/positive"}
       share_reproduced: {$ref: "#/$defs/probability"}
       share_partly: {$ref: "#/$defs/probability"}
       dense_from: {$ref: "#/$defs/rho"}
@@ -109,7 +121,8 @@ properties:
   calibration:
     type: object
     additionalProperties: false
-    required: [simulations, scan_simulations, scan_factors, interval_draws, seed, max_false_reproduced, min_power]
+    required: [simulations, scan_simulations, scan_factors, interval_draws, seed, max_false_reproduced, min_power,
+               claims]
     properties:
       simulations: {$ref: "#/$defs/count"}
       scan_simulations: {$ref: "#/$defs/count"}
@@ -118,3 +131,17 @@ properties:
       seed: {type: integer, minimum: 0}
       max_false_reproduced: {$ref: "#/$defs/probability"}
       min_power: {$ref: "#/$defs/probability"}
+      claims:
+        type: object
+        additionalProperties: false
+        required: [k_poisson, k_jammed_range, collapse, kglob_peak]
+        properties:
+          k_poisson: {$ref: "#/$defs/levels"}
+          k_jammed_range: {$ref: "#/$defs/levels"}
+          collapse: {type: object, additionalProperties: false}
+          kglob_peak:
+            type: object
+            additionalProperties: false
+            required: [size]
+            properties:
+              size: {$ref: "#/$defs/positive"}

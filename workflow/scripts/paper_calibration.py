@@ -1,8 +1,11 @@
 #!/usr/bin/python3
-"""How often each transition rule of the claims table is right, measured on this run's own points and errors.
+"""How often each rule of the claims table is right, measured on this run's own points and errors.
 
-    paper_calibration.py --points results/tables/points.tsv --rules workflow/config/claims.yaml
-                         --out results/tables/claims_calibration.tsv
+    paper_calibration.py --points results/tables/points.tsv --global results/tables/global.tsv
+                         --rules workflow/config/claims.yaml --out results/tables/claims_calibration.tsv
+
+The value and shape rules (a value, a range, the collapse, the global peak) are calibrated by
+paper_calibration_values.py; the transition rules here:
 
 For every transition rule (claims.yaml: transitions) the run's points in the rule's window, each branch apart,
 keep their densities and error bars; their values are replaced by a smooth curve with no change anywhere (a
@@ -30,6 +33,7 @@ import zlib
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import paper_branches as br  # noqa: E402
+import paper_calibration_values as pcv  # noqa: E402
 import paper_claims as pc  # noqa: E402
 import paper_latex as tex  # noqa: E402
 import paper_rules  # noqa: E402
@@ -224,12 +228,22 @@ def calibrate_rule(cid, data, cal, scan=True):
     return rows
 
 
+def is_null(family):
+    return family in NULLS or family.startswith("off:")
+
+
+def is_alternative(family):
+    return family == "original" or family.startswith("holds:")
+
+
 class Summary:
-    """One rule's calibration as the claims table quotes it."""
+    """One rule's calibration as the claims table quotes it: the worst false "reproduced" rate over the nulls,
+    the smallest power over the alternatives (one for a transition rule: the original's change)."""
 
     def __init__(self, cid, rows, cal):
         self.cid = cid
-        nulls = [r for r in rows if r["family"] in NULLS]
+        self.transition = cid in pc.TRANSITIONS
+        nulls = [r for r in rows if is_null(r["family"])]
         worst = max(nulls, key=lambda r: r["reproduced"])
         self.false, self.false_lo, self.false_hi = worst["reproduced"], worst["reproduced_lo"], worst["reproduced_hi"]
         self.false_family = worst["family"]
@@ -237,10 +251,13 @@ class Summary:
         # "partly" under the one-curve nulls: the smooth null keeps the protocols' real differences, which the
         # rule rightly calls "partly (between protocols)".
         self.partly = max(r["partly"] for r in nulls if r["family"] != "smooth")
-        orig = [r for r in rows if r["family"] == "original"][0]
+        alts = [r for r in rows if is_alternative(r["family"])]
+        orig = min(alts, key=lambda r: r["reproduced"])
         self.power, self.power_lo, self.power_hi = orig["reproduced"], orig["reproduced_lo"], orig["reproduced_hi"]
+        self.power_family = orig["family"]
         self.power_partly = orig["partly"]
         self.branches_fitted = int(orig["branches_fitted"])
+        self.points = int(orig["points"])
         scan = sorted([(r["factor"], r["reproduced"]) for r in rows if r["family"] in ("scan", "original")])
         self.min_factor = None
         for (f0, p0), (f1, p1) in zip([(0.0, self.false)] + scan, scan):
@@ -248,16 +265,17 @@ class Summary:
                 # Interpolated between the last size short of the power and the first that reaches it.
                 self.min_factor = f1 if p1 == p0 else f0 + (f1 - f0) * (cal["min_power"] - p0) / (p1 - p0)
                 break
-        self.max_factor = scan[-1][0] if scan else 1.0
+        self.max_factor = scan[-1][0] if scan else None
         self.cap = None
-        if self.branches_fitted == 0:
+        if self.transition and self.branches_fitted == 0:
             self.cap = ("capped at partly: on this layout no branch has points on both sides of the claimed "
                         "interval, so the rule cannot find a change within one branch")
         elif self.false > cal["max_false_reproduced"]:
-            self.cap = (f"capped at partly: under a smooth null ({self.false_family}) it says reproduced in "
+            self.cap = (f"capped at partly: under a null ({self.false_family}) it says reproduced in "
                         f"{100 * self.false:.1f}% of draws (target at most {100 * cal['max_false_reproduced']:g}%)")
         elif self.power < cal["min_power"]:
-            self.cap = (f"capped at partly: it finds the original's change in {100 * self.power:.1f}% of draws "
+            what = "the original's change" if self.transition else f"the claim holding ({self.power_family})"
+            self.cap = (f"capped at partly: it finds {what} in {100 * self.power:.1f}% of draws "
                         f"(target at least {100 * cal['min_power']:g}%)")
 
 
@@ -277,7 +295,9 @@ def read(path):
 def write(rows, path, title):
     lines = [f"# {title}",
              "# rule: the claim's id; family: a smooth null (line, quadratic, inverse = a + b/rho, smooth = cubic),",
-             "#   original = the original's change planted on the smooth null, scan = the same at factor times it",
+             "#   original = the original's change planted on the smooth null, scan = the same at factor times it;",
+             "#   value rules (paper_calibration_values.py): off:NAME = the claim false by the stated margin,",
+             "#   holds:NAME = the claim true (claims.yaml: calibration.claims)",
              "# factor: size of the planted change in units of the original's (0 for nulls)",
              "# simulations: synthetic runs judged; reproduced, partly: share of them with that verdict, with",
              "#   Wilson 95% intervals (_lo, _hi); between: share judged partly (between protocols)",
@@ -292,6 +312,7 @@ def write(rows, path, title):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--points", required=True, help="results/tables/points.tsv")
+    ap.add_argument("--global", dest="glob", required=True, help="results/tables/global.tsv")
     ap.add_argument("--rules", default=paper_rules.DEFAULT, help="workflow/config/claims.yaml")
     ap.add_argument("--out", required=True, help="results/tables/claims_calibration.tsv")
     ap.add_argument("--simulations", type=int, help="override calibration.simulations (tests)")
@@ -304,13 +325,16 @@ def main():
             cal["simulations"] = a.simulations
         if a.scan_simulations:
             cal["scan_simulations"] = a.scan_simulations
-        data = pc.Data({"points": a.points})
+        data = pc.Data({"points": a.points, "global": a.glob})
         rows = []
         for cid in pc.TRANSITIONS:
             rows += calibrate_rule(cid, data, cal)
+        for cid in pcv.RULES:
+            rng = random.Random(cal["seed"] * 1000003 + zlib.crc32(cid.encode()))
+            rows += pcv.calibrate(cid, data, cal, rng, cal["simulations"])
     except (TableError, paper_rules.RulesError) as e:
         die(str(e))
-    write(rows, a.out, f"Calibration of the claims' transition rules on {a.points}'s layout and errors "
+    write(rows, a.out, f"Calibration of the claims' rules on the layout and errors of {a.points} and {a.glob} "
                        f"(seed {cal['seed']}; workflow/scripts/paper_calibration.py)")
 
 

@@ -49,7 +49,7 @@ def use_rules(rules):
     global RULES, RLP, RLP_P2P4, RCP, KAUZMANN, WINDOW_RLP, WINDOW_RCP, MIN_SIDE, REACH, SHARP_Z, STUDENT_T
     global POISSON_K, POISSON_REL_TOL, Z_AGREE, Z_NEAR, LINEAR_R2, JAMMED_K, K_RANGE, KS_MAX, COLLAPSE_P
     global SHARE_REPRODUCED, SHARE_PARTLY, DENSE_FROM, EXPERIMENT_Z, FCC, LS_RANGE, RANGE_TOL, CRYSTALLINE
-    global TRANSITIONS, DRAWS, SEED, PARTLY_Z
+    global TRANSITIONS, DRAWS, SEED, PARTLY_Z, COLLAPSE_DRIFT
     RULES = rules
     iv, win, fit, val = rules["intervals"], rules["windows"], rules["fit"], rules["values"]
     RLP, RLP_P2P4, RCP, KAUZMANN = (tuple(iv[k]) for k in ("rlp", "rlp_pq", "rcp", "kauzmann"))
@@ -60,6 +60,7 @@ def use_rules(rules):
     Z_AGREE, Z_NEAR, LINEAR_R2 = val["z_agree"], val["z_near"], val["linear_r2"]
     JAMMED_K, K_RANGE, KS_MAX = tuple(val["jammed_k"]), tuple(val["k_range"]), val["ks_max"]
     COLLAPSE_P, SHARE_REPRODUCED, SHARE_PARTLY = val["collapse_p"], val["share_reproduced"], val["share_partly"]
+    COLLAPSE_DRIFT = val["collapse_drift"]
     DENSE_FROM, EXPERIMENT_Z, FCC = val["dense_from"], val["experiment_z"], val["fcc"]
     LS_RANGE, RANGE_TOL = tuple(val["ls_range"]), val["range_tol"]
     CRYSTALLINE = rules["branches"]["crystalline_threshold"]
@@ -69,6 +70,7 @@ def use_rules(rules):
 use_rules(paper_rules.load())
 
 REPRODUCED, PARTLY, NOT = "reproduced", "partly", "not"
+Z90 = 1.6448536269514722  # the normal's 95th percentile: a two-sided 90% interval, two one-sided 5% tests
 
 
 class Data:
@@ -351,7 +353,13 @@ def claim_k_poisson(data):
     # A mean over a few replicates is t-distributed: its |t| is turned into the normal z of equal probability,
     # so that the thresholds Z_AGREE and Z_NEAR keep their meaning at any number of replicates.
     z = None if t is None else t if dof is None else math.copysign(st.normal_z(st.t_two_sided(t, dof)), t)
-    verdict = verdict_value(z, (k - POISSON_K) / POISSON_K, 0.01)
+    # "Reproduced" needs the value shown within POISSON_REL_TOL of Gilbert's (its 90% interval inside: two
+    # one-sided 5% tests); agreement within Z_AGREE errors only fails to tell them apart, which large errors
+    # give for free, so it is "partly" (the rule before 2026-12-18).
+    half = None if se is None else se * (br.t_quantile(dof, 0.10) if dof else Z90)
+    shown = half is not None and abs(k - POISSON_K) + half <= POISSON_REL_TOL * POISSON_K
+    consistent = verdict_value(z, (k - POISSON_K) / POISSON_K, POISSON_REL_TOL)
+    verdict = REPRODUCED if shown else PARTLY if consistent != NOT else NOT
     mle = [(r["k_mle"], r["k_mle_se"]) for r in rows if r["k_mle"] is not None]
     numbers = {"k": tex.value_pm(k, se), "z": tex.number(z, 1) if z is not None else "n/a",
                "k_mle": tex.value_pm(*replicate_mean(rows[0], "k_mle")[:2]) if len(rows) == 1 and mle
@@ -362,6 +370,9 @@ def claim_k_poisson(data):
         reason = f"z = {z:.2f}"
     else:
         reason = f"t = {t:.2f} with {dof} degree(s) of freedom, as likely as normal z = {z:.2f}"
+    if half is not None:
+        reason += (f"; 90% interval [{k - half:.4f}, {k + half:.4f}] "
+                   f"{'inside' if shown else 'not inside'} +-{100 * POISSON_REL_TOL:g}% of {POISSON_K:g}")
     return Result("k_poisson", "voronoi", None, "$5.586$", verdict, f"${tex.value_pm(k, se)}$", method,
                   reason, numbers)
 
@@ -465,33 +476,70 @@ def _largest_n(rows):
     return n, [r for r in rows if r["n"] == n]
 
 
+def drift_exponent(group):
+    """The exponent a of sigma_v(N)/sqrt(N) ~ N^a at one rate: weighted line of ln(value) on ln N, with its
+    standard error from the error bars (scaled up by the reduced chi^2 when the line fits worse than they
+    allow). None for fewer than two sizes."""
+    pts = [(math.log(r["n"]), math.log(r["sigma_over_sqrt_n"]), r["sigma_over_sqrt_n_se"] / r["sigma_over_sqrt_n"])
+           for r in group if r["sigma_over_sqrt_n"] > 0 and r["sigma_over_sqrt_n_se"]]
+    if len({p[0] for p in pts}) < 2:
+        return None
+    w = [1 / s ** 2 for _, _, s in pts]
+    sw = sum(w)
+    mx = sum(wi * x for wi, (x, _, _) in zip(w, pts)) / sw
+    my = sum(wi * y for wi, (_, y, _) in zip(w, pts)) / sw
+    sxx = sum(wi * (x - mx) ** 2 for wi, (x, _, _) in zip(w, pts))
+    a = sum(wi * (x - mx) * (y - my) for wi, (x, y, _) in zip(w, pts)) / sxx
+    chi2 = sum(wi * (y - my - a * (x - mx)) ** 2 for wi, (x, y, _) in zip(w, pts))
+    scale = max(1.0, chi2 / (len(pts) - 2)) if len(pts) > 2 else 1.0
+    return a, math.sqrt(scale / sxx)
+
+
 def claim_collapse(data):
+    """"sigma_v(N)/sqrt(N) for N = 200 to 10^4 all collapse onto a single trend": at each growth rate, an
+    equivalence test (the 90% interval of the drift exponent a, N^a, inside +-COLLAPSE_DRIFT: two one-sided 5%
+    tests) shows collapse; a chi^2 test across N only shows consistency, which large error bars give for free
+    (the rule before 2026-12-18, now the "partly" level)."""
     rows = [r for r in data.rows("global") if r["sigma_over_sqrt_n"] is not None]
-    method = f"$\\chi^2$ test across $N$ at each growth rate, pass at $p\\ge{COLLAPSE_P:g}$"
+    method = (f"drift $N^a$ at each growth rate: collapse when the $90\\%$ interval of $a$ lies within "
+              f"$\\pm{COLLAPSE_DRIFT:g}$; consistent when $\\chi^2$ across $N$ gives $p\\ge{COLLAPSE_P:g}$")
     by_rate = {}
     for r in rows:
         by_rate.setdefault(r["rate"], []).append(r)
-    tested = passed = 0
-    worst = 0.0
+    tested = consistent = collapsed = 0
+    worst = widest = largest_se = 0.0
     for rate, group in sorted(by_rate.items()):
         c = st.consistency([(r["sigma_over_sqrt_n"], r["sigma_over_sqrt_n_se"]) for r in group])
-        if c is None:
+        d = drift_exponent(group)
+        if c is None or d is None:
             continue
         tested += 1
-        passed += c[3] >= COLLAPSE_P
+        consistent += c[3] >= COLLAPSE_P
+        half = Z90 * d[1]
+        collapsed += abs(d[0]) + half <= COLLAPSE_DRIFT
+        widest = max(widest, abs(d[0]) + half)
+        largest_se = max(largest_se, d[1])
         worst = max(worst, max(abs(r["sigma_over_sqrt_n"] / c[0] - 1) for r in group))
     ns = sorted({int(r["n"]) for r in rows})
     original = "collapse, $N=200$--$10^4$"
     if tested == 0:
         return untestable("collapse", "global", original, method, "fewer than two sizes per rate",
                           f"sizes present: {ns}")
-    verdict = verdict_share(passed, tested)
-    reproduced = f"{passed}/{tested} rates, $N={ns[0]}$--${tex.scientific(ns[-1])}$"
-    return Result("collapse", "global", None, original, verdict, reproduced, method,
-                  f"{passed} of {tested} rates consistent across N = {ns}; largest deviation from the common "
-                  f"value {100 * worst:.1f}%",
-                  {"passed": passed, "tested": tested, "n_min": ns[0], "n_max": tex.scientific(ns[-1]),
-                   "worst_percent": tex.number(100 * worst, 1)})
+    shown = verdict_share(collapsed, tested)
+    verdict = REPRODUCED if shown == REPRODUCED else PARTLY if verdict_share(consistent, tested) != NOT else NOT
+    reproduced = f"{collapsed}/{tested} rates collapse, {consistent}/{tested} consistent, $N={ns[0]}$--${tex.scientific(ns[-1])}$"
+    reason = (f"{collapsed} of {tested} rates show |a| within {COLLAPSE_DRIFT:g} (largest |a| + 1.645 se: "
+              f"{widest:.3f}); {consistent} of {tested} consistent across N = {ns} by chi^2; largest deviation "
+              f"from the common value {100 * worst:.1f}%")
+    # With no drift, |a| + 1.645 se stays within the bound in 80% of runs when se <= bound / (1.645 + 1.2816).
+    needed = COLLAPSE_DRIFT / (Z90 + 1.2815515655446004)
+    if largest_se > needed:
+        reason += (f"; showing collapse needs the exponent's se <= {needed:.3f} (here up to {largest_se:.3f}): "
+                   f"about {(largest_se / needed) ** 2:.0f} times the runs per point, or a wider span of N")
+    return Result("collapse", "global", None, original, verdict, reproduced, method, reason,
+                  {"passed": collapsed, "consistent": consistent, "tested": tested, "n_min": ns[0],
+                   "n_max": tex.scientific(ns[-1]), "worst_percent": tex.number(100 * worst, 1),
+                   "bound": tex.number(widest, 3)})
 
 
 def _global_vs_local(data):
@@ -593,9 +641,20 @@ def claim_kglob_peak(data):
         numbers.update(ci_lo=tex.number(lo, 3), ci_hi=tex.number(hi, 3))
     w = RCP[1] - RCP[0]
     inside = RCP[0] <= est <= RCP[1]
-    verdict = REPRODUCED if inside and interior else PARTLY if inside or (
+    # "A clear peak": the maximum stands SHARP_Z combined errors above the sampled range's two ends (an argmax
+    # alone lands inside the RCP interval by noise on a flat curve: the rule before 2026-12-18, now "partly").
+    top = max(curve.points, key=lambda p: p[1])
+    ends = (curve.points[0], curve.points[-1])
+    clear = interior and all(e[2] is not None and top[2] is not None and
+                             top[1] - e[1] >= SHARP_Z * math.hypot(top[2], e[2]) for e in ends)
+    height = min((top[1] - e[1]) / math.hypot(top[2], e[2]) if e[2] and top[2] else math.inf for e in ends)
+    numbers["height_z"] = tex.number(height, 1) if interior else "n/a"
+    verdict = REPRODUCED if inside and clear else PARTLY if inside or (
         interior and RCP[0] - w <= est <= RCP[1] + w) else NOT
-    reason = "interior maximum" if interior else "maximum at the edge of the sampled range"
+    reason = (f"interior maximum, {height:.1f} combined errors above the lower end" if interior
+              else "maximum at the edge of the sampled range")
+    if interior and not clear:
+        reason += f" (a clear peak needs {SHARP_Z:g})"
     return Result("kglob_peak", "global", None, original, verdict, reproduced, method, reason, numbers)
 
 
@@ -767,7 +826,7 @@ def calibration_cells(r):
     if c is None:
         return ["-"] * 5
     step = "-" if c.min_factor is None else f"{c.min_factor:.2f}"
-    if c.min_factor is None:
+    if c.min_factor is None and c.max_factor is not None:
         step = f">{c.max_factor:g}"
     return [f"{c.false:.4f}", f"{c.partly:.4f}", f"{c.power:.4f}", step, c.cap or "-"]
 
@@ -802,6 +861,24 @@ def write_table(results, path):
     tex.write_atomic(path, "".join(out))
 
 
+def calibration_spec(cid):
+    """The calibration table's second column: the planted change of a transition rule, or the margin by which
+    a value rule's nulls make the claim false."""
+    if cid in TRANSITIONS:
+        return f"{TRANSITIONS[cid]['kind']} ${TRANSITIONS[cid]['size']:g}$"
+    spec = RULES["calibration"]["claims"][cid]
+    if cid == "k_poisson":
+        return f"off ${100 * POISSON_REL_TOL:g}\\%$"
+    if cid == "k_jammed_range":
+        lo, hi = min(spec["nulls"].values()), max(spec["nulls"].values())
+        return f"off to ${lo:g}$, ${hi:g}$"
+    if cid == "collapse":
+        return f"drift $N^{{\\pm{COLLAPSE_DRIFT:g}}}$"
+    if cid == "kglob_peak":
+        return f"peak ${spec['size']:g}$"
+    return "--"
+
+
 def write_calibration_table(results, path):
     """The calibration of every calibrated rule, as rows of the paper's calibration longtable."""
     out = ["% Generated by workflow/scripts/paper_claims.py from results/tables/claims_calibration.tsv.\n"]
@@ -809,12 +886,13 @@ def write_calibration_table(results, path):
         c = r.calibration
         if c is None or r.id == "cutoffs":
             continue
-        step = f"${c.min_factor:.2f}$" if c.min_factor is not None else f"$>{c.max_factor:g}$"
-        spec = TRANSITIONS[r.id]
-        out.append(f"\\texttt{{\\detokenize{{{r.id}}}}} & {spec['kind']} ${spec['size']:g}$ & "
-                   f"${100 * c.false:.1f}$ $[{100 * c.false_lo:.1f},{100 * c.false_hi:.1f}]$ ({c.false_family}) & "
+        step = f"${c.min_factor:.2f}$" if c.min_factor is not None else \
+            f"$>{c.max_factor:g}$" if c.max_factor is not None else "--"
+        fitted = c.branches_fitted if c.transition else "--"
+        out.append(f"\\texttt{{\\detokenize{{{r.id}}}}} & {calibration_spec(r.id)} & "
+                   f"${100 * c.false:.1f}$ $[{100 * c.false_lo:.1f},{100 * c.false_hi:.1f}]$ ({tex.escape(c.false_family)}) & "
                    f"${100 * c.partly:.0f}$ & ${100 * c.power:.1f}$ $[{100 * c.power_lo:.1f},{100 * c.power_hi:.1f}]$"
-                   f" & {step} & {c.branches_fitted} & {'capped' if c.cap else 'meets'} \\\\\n")
+                   f" & {step} & {fitted} & {'capped' if c.cap else 'meets'} \\\\\n")
     tex.write_atomic(path, "".join(out))
 
 
@@ -827,6 +905,10 @@ def why_not(r):
             return "a limit of the test", "Declared not testable before any run: " + tex.escape(r.reason)
         return "a limit of this run's layout", ("The run lacks the points the test needs (" + tex.escape(r.reason)
                                                  + "); a profile with them would decide it")
+    if c is not None and c.power < RULES["calibration"]["min_power"] and not c.transition:
+        return "a limit of size and statistics", (f"Runs like this one, with the claim true "
+                                                  f"({c.power_family[6:]}), reproduce it in {100 * c.power:.0f}\\% "
+                                                  "of cases; " + tex.escape(r.reason))
     if c is not None and c.power < RULES["calibration"]["min_power"]:
         if c.min_factor is None:
             more = (f"no change up to {c.max_factor:g} times the original's is found with "
@@ -838,6 +920,9 @@ def why_not(r):
                     "times the replicates, or larger packings) would decide it")
         return "a limit of size and statistics", (f"Runs like this one show the original's change to this rule in "
                                                   f"{100 * c.power:.0f}\\% of cases; {more}")
+    if c is not None and not c.transition:
+        return "a finding", (f"The rule reproduces the claim, when it holds, in {100 * c.power:.0f}\\% of runs "
+                             "like this one, and this run does not: " + tex.escape(r.reason))
     if c is not None:
         return "a finding", (f"The rule finds a change of the original's size in {100 * c.power:.0f}\\% of runs "
                              "like this one, and this run shows none: " + tex.escape(r.reason))
@@ -894,7 +979,7 @@ def write_macros(results, path, data=None):
         m.set(f"claims/{r.id}/false", tex.number(100 * c.false, 1))
         m.set(f"claims/{r.id}/power", tex.number(100 * c.power, 0))
         m.set(f"claims/{r.id}/min_step", tex.number(c.min_factor, 2) if c.min_factor is not None else
-              f"more than {c.max_factor:g}")
+              f"more than {c.max_factor:g}" if c.max_factor is not None else "n/a")
     m.set("calibration/rules", len(cal))
     m.set("calibration/capped", sum(r.calibration.cap is not None for r in cal))
     m.set("calibration/expected_false", tex.number(sum(r.calibration.false for r in cal), 2))
@@ -911,7 +996,7 @@ def write_macros(results, path, data=None):
              "rcp_lo": RCP[0], "rcp_hi": RCP[1], "window_rlp_lo": WINDOW_RLP[0], "window_rlp_hi": WINDOW_RLP[1],
              "window_rcp_lo": WINDOW_RCP[0], "min_side": MIN_SIDE, "reach": REACH, "sharp_z": SHARP_Z, "z_agree": Z_AGREE,
              "z_near": Z_NEAR, "linear_r2": LINEAR_R2, "jammed_k_lo": JAMMED_K[0], "jammed_k_hi": JAMMED_K[1],
-             "collapse_p": COLLAPSE_P, "share_reproduced": SHARE_REPRODUCED, "share_partly": SHARE_PARTLY,
+             "collapse_p": COLLAPSE_P, "collapse_drift": COLLAPSE_DRIFT, "share_reproduced": SHARE_REPRODUCED, "share_partly": SHARE_PARTLY,
              "kauzmann_lo": KAUZMANN[0], "kauzmann_hi": KAUZMANN[1], "dense_from": DENSE_FROM,
              "experiment_z": EXPERIMENT_Z, "draws": DRAWS, "seed": SEED, "poisson_k": POISSON_K,
              "fcc": FCC, "partly_z": PARTLY_Z, "crystalline": CRYSTALLINE,
@@ -919,7 +1004,7 @@ def write_macros(results, path, data=None):
              "k_range_hi": K_RANGE[1], "ks_max": KS_MAX, "ls_range_lo": LS_RANGE[0], "ls_range_hi": LS_RANGE[1],
              "range_tol": RANGE_TOL}
     cal = RULES["calibration"]
-    rules.update({f"calibration_{k}": v for k, v in cal.items() if not isinstance(v, list)})
+    rules.update({f"calibration_{k}": v for k, v in cal.items() if not isinstance(v, (list, dict))})
     rules["calibration_scan"] = ", ".join(f"{f:g}" for f in cal["scan_factors"])
     rules["calibration_max_false_percent"] = 100 * cal["max_false_reproduced"]
     rules["calibration_min_power_percent"] = 100 * cal["min_power"]
