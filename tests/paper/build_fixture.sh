@@ -13,6 +13,7 @@ mkdir -p "$tree/paper"
 cp -r "$root/tests/paper/fixtures/results" "$root/tests/paper/fixtures/figures" "$tree/"
 # The calibration with few draws (the machinery, not its rates: tests/paper/test_paper_claims.py checks those).
 /usr/bin/python3 "$root/workflow/scripts/paper_calibration.py" --points "$tree/results/tables/points.tsv" \
+  --global "$tree/results/tables/global.tsv" \
   --out "$tree/results/tables/claims_calibration.tsv" --simulations 20 --scan-simulations 10
 /usr/bin/python3 "$root/workflow/scripts/paper_claims.py" --points "$tree/results/tables/points.tsv" \
   --global "$tree/results/tables/global.tsv" --cutoffs "$tree/figures/fig_cutoffs.tsv" \

@@ -246,6 +246,8 @@ class FigureRegistry(unittest.TestCase):
         for folder in ("rules", "scripts"):
             base = os.path.join(ROOT, "workflow", folder)
             for name in sorted(os.listdir(base)):
+                if not os.path.isfile(os.path.join(base, name)):
+                    continue  # __pycache__, left by any run of the scripts
                 with open(os.path.join(base, name), encoding="utf-8", errors="replace") as f:
                     text = f.read()
                 found += [f"{folder}/{name}: {fig}" for fig in self.figs

@@ -10,13 +10,19 @@
 # A job killed at any point leaves either complete files or temporaries that snakemake's incomplete
 # marking and the next run discard; a sidecar is written last, so a file without one is never trusted.
 #
+# It runs once per job (about 1800 times in the default profile), so it starts as few processes as it can:
+# temporaries are created by bash itself (noclobber: O_EXCL), directories only when missing, all sidecars
+# checked by one sha256sum (sums.sh names the culprit only when that fails), stderr copied only when a
+# failure is allowed. The files it leaves are the same bytes as ever.
+#
 # usage: job.sh [--check SUMS]... [--stdout FILE [--timing FILE]] [--rusage FILE]
 #               [--seal SUMS --sealed FILE...] [--allow-failure STATUS] -- COMMAND [ARGS...]
 #   --allow-failure STATUS  a failing COMMAND is a result, not an error (where methods fail): its exit
 #                           status and last stderr line go to STATUS (JSON), the job succeeds, and only the
 #                           --sealed files that exist are sealed.
 set -euo pipefail
-here=$(dirname "$0")
+here=${0%/*}
+[ "$here" != "$0" ] || here=.
 checks=() sealed=() stdout= timing= rusage= seal= allow=
 while [ $# -gt 0 ]; do
   case $1 in
@@ -34,49 +40,85 @@ done
 [ $# -gt 0 ] || { echo "job.sh: no command" >&2; exit 2; }
 [ -z "$timing" ] || [ -n "$stdout" ] || { echo "job.sh: --timing needs --stdout" >&2; exit 2; }
 
-for s in "${checks[@]}"; do
-  "$here/sums.sh" check "$s"
-done
-# Temporaries a killed earlier attempt left beside the outputs (<file>.tmp.*): never trusted, removed.
-for f in "$stdout" "$timing" "$rusage" "$seal" "${sealed[@]}"; do
-  [ -z "$f" ] || rm -f -- "$f".tmp.*
-done
+if [ ${#checks[@]} -gt 0 ]; then
+  all_there=1
+  for s in "${checks[@]}"; do [ -f "$s" ] || all_there=0; done
+  # One sha256sum for every sidecar; on any failure sums.sh checks again, naming each missing or changed file.
+  if [ $all_there = 0 ] || ! sha256sum --check --strict --quiet -- "${checks[@]}" > /dev/null 2>&1; then
+    "$here/sums.sh" check "${checks[@]}"
+    # sums.sh found no fault the first check saw (a file changed between the two): still refuse to run.
+    echo "job.sh: the inputs' checksums changed while they were checked: ${checks[*]}" >&2; exit 1
+  fi
+fi
 
-# Every temporary: beside its target, exclusive (mktemp's O_EXCL) under a name no one can predict
-# (<file>.tmp.<host>.<pid>.<random>), with the mode a plain create would give; a target that exists and is
+# Temporaries a killed earlier attempt left beside the outputs (<file>.tmp.*): never trusted, removed.
+shopt -s nullglob
+stale=()
+for f in "$stdout" "$timing" "$rusage" "$seal" "$allow" "${sealed[@]}"; do
+  [ -z "$f" ] || stale+=("$f".tmp.*)
+done
+shopt -u nullglob
+[ ${#stale[@]} -eq 0 ] || rm -f -- "${stale[@]}"
+
+# Every temporary: beside its target, exclusive (noclobber opens with O_EXCL) under a name no one can predict
+# (<file>.tmp.<host>.<pid>.<96 random bits>), with the mode a plain create gives; a target that exists and is
 # not a regular file is refused (docs/io-rules.md).
+host=${HOSTNAME//[^A-Za-z0-9-]/_}
 temps=()
-cleanup() { rm -f -- "${temps[@]}"; }
+cleanup() {
+  local left=() t
+  for t in "${temps[@]}"; do [ ! -e "$t" ] || left+=("$t"); done
+  [ ${#left[@]} -eq 0 ] || rm -f -- "${left[@]}"
+}
 trap cleanup EXIT
 temp_beside() {
   if [ -L "$1" ] || { [ -e "$1" ] && [ ! -f "$1" ]; }; then
     echo "job.sh: refusing to write $1: it exists and is not a regular file" >&2; exit 1
   fi
-  tmp=$(mktemp -- "$1.tmp.${HOSTNAME//[^A-Za-z0-9-]/_}.$$.XXXXXXXXXXXXXXXX")
-  chmod "$(printf %o $((0666 & ~0$(umask))))" "$tmp"
+  local random
+  # $SRANDOM: 32 bits from getrandom(2) (bash >= 5.1); older shells take 64 bits from /dev/urandom
+  if [ -n "${SRANDOM:-}" ]; then printf -v random '%08x%08x%08x' "$SRANDOM" "$SRANDOM" "$SRANDOM"
+  else random=$(od -An -N12 -tx1 /dev/urandom); random=${random//[^0-9a-f]/}; fi
+  tmp=$1.tmp.$host.$$.$random
+  set -o noclobber
+  if ! { true > "$tmp"; } 2> /dev/null; then
+    echo "job.sh: cannot create a temporary beside $1" >&2; exit 1
+  fi
+  set +o noclobber
   temps+=("$tmp")
 }
-for f in "$stdout" "$timing" "$rusage" "$seal" "$allow"; do [ -z "$f" ] || mkdir -p "$(dirname "$f")"; done
-tmp_err=$(mktemp)
-temps+=("$tmp_err")
+# The outputs' folders (only those missing: a mkdir is a process).
+for f in "$stdout" "$timing" "$rusage" "$seal" "$allow"; do
+  [ -z "$f" ] || [ "${f%/*}" = "$f" ] || [ -d "${f%/*}" ] || mkdir -p -- "${f%/*}"
+done
+tmp_err=
+[ -z "$allow" ] || { temp_beside "$allow"; tmp_err=$tmp; }
 tmp_out=
 if [ -n "$stdout" ]; then temp_beside "$stdout"; tmp_out=$tmp; fi
 
 timer=()
 if [ -n "$rusage" ]; then temp_beside "$rusage"; tmp_rusage=$tmp; timer=(command time -f '%e\t%U\t%S\t%M' -o "$tmp_rusage"); fi
 set +e
-if [ -n "$stdout" ]; then
-  "${timer[@]}" "$@" > "$tmp_out" 2> >(tee "$tmp_err" >&2)
+if [ -n "$allow" ]; then
+  if [ -n "$stdout" ]; then
+    "${timer[@]}" "$@" > "$tmp_out" 2> >(tee "$tmp_err" >&2)
+  else
+    "${timer[@]}" "$@" 2> >(tee "$tmp_err" >&2)
+  fi
+elif [ -n "$stdout" ]; then
+  "${timer[@]}" "$@" > "$tmp_out"
 else
-  "${timer[@]}" "$@" 2> >(tee "$tmp_err" >&2)
+  "${timer[@]}" "$@"
 fi
 status=$?
 set -e
-wait  # the stderr tee
+[ -z "$allow" ] || wait  # the stderr tee
 if [ -n "$rusage" ] && [ -s "$tmp_rusage" ]; then
   # GNU time prefixes a line when the command fails; the record is its last line.
+  last=
+  while IFS= read -r line || [ -n "$line" ]; do last=$line; done < "$tmp_rusage"
   temp_beside "$rusage"
-  { printf 'wall_s\tuser_s\tsys_s\tmax_rss_kb\n'; tail -n 1 "$tmp_rusage"; } > "$tmp"
+  printf 'wall_s\tuser_s\tsys_s\tmax_rss_kb\n%s\n' "$last" >> "$tmp"
   mv -- "$tmp" "$rusage"
 fi
 # Test-only (tests/cluster/slurm_local.sh; unset in normal use): the first job sealing the file named by
@@ -94,16 +136,16 @@ if [ $status -ne 0 ] && [ -z "$allow" ]; then
 fi
 if [ -n "$allow" ]; then
   temp_beside "$allow"
-  "$here/status_json.py" "$status" "$tmp_err" > "$tmp"
+  "$here/status_json.py" "$status" "$tmp_err" >> "$tmp"
   mv -- "$tmp" "$allow"
 fi
 
 if [ -n "$stdout" ]; then
   if [ -n "$timing" ] && [ $status -eq 0 ]; then
-    "$here/split_json.py" "$tmp_out" "$stdout" "$timing"
+    /usr/bin/python3 -S "$here/split_json.py" "$tmp_out" "$stdout" "$timing"  # -S: no site scan, 25 ms less
   else
     mv -- "$tmp_out" "$stdout"
-    [ -z "$timing" ] || { temp_beside "$timing"; printf '{}\n' > "$tmp"; mv -- "$tmp" "$timing"; }
+    [ -z "$timing" ] || { temp_beside "$timing"; printf '{}\n' >> "$tmp"; mv -- "$tmp" "$timing"; }
   fi
 fi
 [ -z "$rusage" ] || [ -e "$rusage" ] || { echo "job.sh: GNU time wrote no record" >&2; exit 1; }
@@ -113,5 +155,13 @@ if [ -n "$seal" ]; then
     # After an allowed failure the command's own outputs may not exist: seal what does.
     if [ -e "$f" ] || [ -z "$allow" ]; then present+=("$f"); fi
   done
-  "$here/sums.sh" seal "$seal" "${present[@]}"
+  for f in "${present[@]}"; do
+    case $f in /*) echo "sums.sh: $f: paths must be repository-relative" >&2; exit 2 ;; esac
+    [ -f "$f" ] || { echo "sums.sh: $f: no such file to seal" >&2; exit 1; }
+  done
+  [ ${#present[@]} -gt 0 ] || { echo "sums.sh: nothing to seal into $seal" >&2; exit 2; }
+  # as sums.sh seal, in this process: an exclusive temporary beside the sidecar, renamed into place
+  temp_beside "$seal"
+  sha256sum -- "${present[@]}" >> "$tmp"
+  mv -T -- "$tmp" "$seal"
 fi

@@ -14,11 +14,18 @@ case $cmd in
       case $f in /*) echo "sums.sh: $f: paths must be repository-relative" >&2; exit 2 ;; esac
       [ -f "$f" ] || { echo "sums.sh: $f: no such file to seal" >&2; exit 1; }
     done
-    mkdir -p "$(dirname "$sums")"
-    # exclusive, unpredictable temporary beside the sidecar (mktemp: O_EXCL), as job.sh's; removed on failure
-    tmp=$(mktemp -- "$sums.tmp.${HOSTNAME//[^A-Za-z0-9-]/_}.$$.XXXXXXXXXXXXXXXX")
+    [ "${sums%/*}" = "$sums" ] || [ -d "${sums%/*}" ] || mkdir -p -- "${sums%/*}"
+    # exclusive, unpredictable temporary beside the sidecar (noclobber opens with O_EXCL), as job.sh's;
+    # removed on failure
+    # $SRANDOM: 32 bits from getrandom(2) (bash >= 5.1); older shells take 64 bits from /dev/urandom
+    if [ -n "${SRANDOM:-}" ]; then printf -v random '%08x%08x%08x' "$SRANDOM" "$SRANDOM" "$SRANDOM"
+    else random=$(od -An -N12 -tx1 /dev/urandom); random=${random//[^0-9a-f]/}; fi
+    tmp=$sums.tmp.${HOSTNAME//[^A-Za-z0-9-]/_}.$$.$random
+    set -o noclobber
+    { true > "$tmp"; } 2> /dev/null || { echo "sums.sh: cannot create a temporary beside $sums" >&2; exit 1; }
+    set +o noclobber
     trap 'rm -f -- "$tmp"' EXIT
-    sha256sum -- "$@" > "$tmp"
+    sha256sum -- "$@" >> "$tmp"
     mv -T -- "$tmp" "$sums"
     trap - EXIT
     ;;
