@@ -31,7 +31,8 @@ fi
 # (settings: the sections' size and repeat overrides from the environment, if any)
 head -1 "$OUT/sections.tsv" 2>/dev/null | grep -q settings ||
   printf 'section\tcommit\tdate\tload_start\tload_end\tsettings\n' > "$OUT/sections.tsv"
-settings=$(env | grep -E '^(SIZES|KINDS|REPEATS|BASELINE_REPEATS|RATES|TARGET_C|TARGET_SEEDS|LS_BENCH_QUICK|VORONOI_BENCH_[A-Z_]+)=' |
+# (no override set: grep finds nothing, which is not a failure)
+settings=$(env | { grep -E '^(SIZES|KINDS|REPEATS|JOBS|BASELINE_REPEATS|RATES|TARGET_C|TARGET_SEEDS|LS_BENCH_QUICK|VORONOI_BENCH_[A-Z_]+)=' || true; } |
   sort | tr '\n' ' ' | sed 's/ $//')
 [ -n "${REFERENCE_LS:-}" ] && settings="$settings REFERENCE_LS set"
 for s in "${sections[@]}"; do

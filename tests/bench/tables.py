@@ -1,7 +1,7 @@
 """make bench's current tables: one per engine, from the section TSVs of the last run of each section.
 
 Usage: /usr/bin/python3 tests/bench/tables.py BENCH_DIR OUT.md
-Reads BENCH_DIR/{machine,sections,ls,voronoi,cna,jt}.tsv (whichever exist), writes BENCH_DIR/summary.tsv
+Reads BENCH_DIR/{machine,sections,ls,voronoi,cna,jt,workflow}.tsv (whichever exist), writes BENCH_DIR/summary.tsv
 (machine-readable: one row per engine, case and size, with the peer measured in the same run) and OUT.md
 (the same as Markdown tables, with the machine, the load and how cost grows with N). Speedup = the peer's
 CPU seconds / granpack's for the same work; "not measured" where no peer ran. Standard library only.
@@ -123,6 +123,25 @@ def jt_rows(rows):
     return out
 
 
+def workflow_rows(rows):
+    """The workflow's cost per job: job.sh against the bare command, the greedy job selector against the ILP
+    one (the "peer": snakemake's default); speedup = the peer's CPU per job over ours."""
+    out = []
+    by = {(r["case"], r["variant"]): r for r in rows}
+    r, bare = by.get(("wrapper", "job.sh")), by.get(("wrapper", "bare"))
+    if r is not None:
+        cpu = num(r["cpu_s"]) - (num(bare["cpu_s"]) if bare else 0.0)  # what job.sh adds to the command
+        out.append(row("workflow", "job.sh around a command, over the bare command", int(r["calls"]), cpu,
+                       1 / cpu if cpu and cpu > 0 else None, "jobs/CPU s", load=r["load"]))
+    r, ilp = by.get(("scheduler", "greedy")), by.get(("scheduler", "ilp"))
+    if r is not None:
+        cpu, pcpu = num(r["cpu_s"]), num(ilp["cpu_s"]) if ilp else None
+        out.append(row("workflow", "snakemake per trivial job, greedy selector", int(r["calls"]), cpu,
+                       1 / cpu if cpu else None, "jobs/CPU s", "snakemake's ILP selector", pcpu,
+                       pcpu / cpu if pcpu and cpu else None, r["load"]))
+    return out
+
+
 def scaling(rows, engine):
     """Per case: the exponent b of CPU seconds ~ N^b over the sizes measured."""
     cases = {}
@@ -146,7 +165,9 @@ def markdown(machine, sections, tables):
     names = {"ls": "Lubachevsky-Stillinger (`granpack generate ls`, in-process run)",
              "voronoi": "Periodic Voronoi (`granpack voronoi`, whole process)",
              "cna": "Common neighbours (`granpack cna`: whole command, and the engine in-process against the obvious method)",
-             "jt": "Jodrey-Tory (`granpack generate jt`, whole process)"}
+             "jt": "Jodrey-Tory (`granpack generate jt`, whole process)",
+             "workflow": "The workflow's own cost per job (`tests/bench/bench_workflow.sh`: CPU s per job; the peer is "
+                         "the baseline it is measured against)"}
     sec = {r["section"]: r for r in sections}
     for engine, rows in tables.items():
         if not rows:
@@ -180,7 +201,8 @@ def main(argv):
     tables = {"ls": ls_rows(read_tsv(os.path.join(d, "ls.tsv"))),
               "voronoi": voronoi_rows(read_tsv(os.path.join(d, "voronoi.tsv"))),
               "cna": cna_rows(read_tsv(os.path.join(d, "cna.tsv"))),
-              "jt": jt_rows(read_tsv(os.path.join(d, "jt.tsv")))}
+              "jt": jt_rows(read_tsv(os.path.join(d, "jt.tsv"))),
+              "workflow": workflow_rows(read_tsv(os.path.join(d, "workflow.tsv")))}
     with open(os.path.join(d, "summary.tsv.tmp"), "w", newline="") as f:
         w = csv.DictWriter(f, SUMMARY_COLUMNS, delimiter="\t", lineterminator="\n")
         w.writeheader()

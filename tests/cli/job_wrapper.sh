@@ -40,7 +40,9 @@ echo "ok: changed input and missing sidecar refused, named"
 rc=$?
 [ $rc -eq 3 ] || fail "exit status $rc, not the command's 3"
 [ ! -e out/f.json ] && [ ! -e s/f.sha256 ] || fail "a failed job left its output or sidecar"
-ls out s | grep -q '\.tmp\.' && fail "a failed job left a temporary: $(ls out s)"
+ls out s r | grep -q '\.tmp\.' && fail "a failed job left a temporary: $(ls out s r)"
+# GNU time adds a line of its own when the command fails: the record keeps the header and the measurement only.
+[ "$(wc -l < r/f.tsv)" -eq 2 ] && [ "$(head -n 1 r/f.tsv)" = "$(head -n 1 r/o.tsv)" ] || fail "failed job's record: $(cat r/f.tsv)"
 echo "ok: a failure leaves nothing but its record"
 
 # 4. An allowed failure: the status file gets the exit status and the last stderr line; what exists is sealed.

@@ -97,7 +97,12 @@ tmp_out=
 if [ -n "$stdout" ]; then temp_beside "$stdout"; tmp_out=$tmp; fi
 
 timer=()
-if [ -n "$rusage" ]; then temp_beside "$rusage"; tmp_rusage=$tmp; timer=(command time -f '%e\t%U\t%S\t%M' -o "$tmp_rusage"); fi
+header='wall_s\tuser_s\tsys_s\tmax_rss_kb\n'
+if [ -n "$rusage" ]; then
+  # The record's header first; GNU time appends its line (-a), so a successful job's record is complete as is.
+  temp_beside "$rusage"; tmp_rusage=$tmp; printf "$header" >> "$tmp_rusage"
+  timer=(command time -a -f '%e\t%U\t%S\t%M' -o "$tmp_rusage")
+fi
 set +e
 if [ -n "$allow" ]; then
   if [ -n "$stdout" ]; then
@@ -113,13 +118,17 @@ fi
 status=$?
 set -e
 [ -z "$allow" ] || wait  # the stderr tee
-if [ -n "$rusage" ] && [ -s "$tmp_rusage" ]; then
-  # GNU time prefixes a line when the command fails; the record is its last line.
-  last=
-  while IFS= read -r line || [ -n "$line" ]; do last=$line; done < "$tmp_rusage"
-  temp_beside "$rusage"
-  printf 'wall_s\tuser_s\tsys_s\tmax_rss_kb\n%s\n' "$last" >> "$tmp"
-  mv -- "$tmp" "$rusage"
+if [ -n "$rusage" ]; then
+  lines=() last=
+  while IFS= read -r line || [ -n "$line" ]; do lines+=("$line"); last=$line; done < "$tmp_rusage"
+  if [ ${#lines[@]} -gt 2 ]; then
+    # GNU time prefixes a line when the command fails; the record is its last line.
+    temp_beside "$rusage"
+    printf "$header%s\n" "$last" >> "$tmp"
+    rm -f -- "$tmp_rusage"
+    tmp_rusage=$tmp
+  fi
+  [ ${#lines[@]} -lt 2 ] || mv -- "$tmp_rusage" "$rusage"
 fi
 # Test-only (tests/cluster/slurm_local.sh; unset in normal use): the first job sealing the file named by
 # GRANPACK_TEST_DELAY_OUTPUT pauses GRANPACK_TEST_DELAY_SECONDS between its command and its outputs, so that a

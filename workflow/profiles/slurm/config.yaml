@@ -26,3 +26,6 @@ default-resources: [mem_mb=1000, runtime=10]
 groups: [voronoi=analyze, cna=analyze, volumes_text=analyze]
 group-components: [analyze=100]
 cores: 2
+# The greedy job selector (see workflow/profiles/local): with hundreds of jobs ready the ILP solve between
+# submissions only delays them.
+scheduler: greedy
