@@ -32,7 +32,12 @@ set title "(a) Voronoi: wrong cells" font ",9"
 unset xlabel
 set ylabel "cells wrong or missing"
 set yrange [-0.5:*]
-set ytics 1
+# Whole cells, at a step that keeps the labels apart: 1 up to 10 wrong cells, then 5, 10, ... (every label at
+# least 8 pt apart on a 1.4 in panel)
+stats table using (ok("voronoi", "y")) nooutput name "WRONG"
+wrong_max = (exists("WRONG_max") && WRONG_max == WRONG_max) ? WRONG_max : 1
+wrong_step = wrong_max <= 10 ? 1 : wrong_max <= 50 ? 5 : wrong_max <= 100 ? 10 : 10 ** floor(log10(wrong_max) - 0.5)
+set ytics 0, wrong_step
 set mytics 1
 # The method key, once, above the figure.
 set key at screen 0.5, screen 0.995 center top horizontal maxrows 1 reverse Left samplen 2 width 0.5 font ",8"
