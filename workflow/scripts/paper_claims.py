@@ -373,6 +373,12 @@ def claim_k_poisson(data):
     if half is not None:
         reason += (f"; 90% interval [{k - half:.4f}, {k + half:.4f}] "
                    f"{'inside' if shown else 'not inside'} +-{100 * POISSON_REL_TOL:g}% of {POISSON_K:g}")
+        # At Gilbert's value the interval stays inside in 80% of runs when its error is at most
+        # tol / (1.645 + 1.2816) (normal; with few replicates the t quantile asks for more).
+        needed = POISSON_REL_TOL * POISSON_K / (Z90 + 1.2815515655446004)
+        if not shown and se > needed:
+            reason += (f"; showing it needs se <= {needed:.4f} (here {se:.4f}): about {(se / needed) ** 2:.0f} "
+                       "times the points (replicates, or larger samples)")
     return Result("k_poisson", "voronoi", None, "$5.586$", verdict, f"${tex.value_pm(k, se)}$", method,
                   reason, numbers)
 
@@ -507,7 +513,8 @@ def claim_collapse(data):
     for r in rows:
         by_rate.setdefault(r["rate"], []).append(r)
     tested = consistent = collapsed = 0
-    worst = widest = largest_se = 0.0
+    worst = widest = 0.0
+    ses = []
     for rate, group in sorted(by_rate.items()):
         c = st.consistency([(r["sigma_over_sqrt_n"], r["sigma_over_sqrt_n_se"]) for r in group])
         d = drift_exponent(group)
@@ -518,7 +525,7 @@ def claim_collapse(data):
         half = Z90 * d[1]
         collapsed += abs(d[0]) + half <= COLLAPSE_DRIFT
         widest = max(widest, abs(d[0]) + half)
-        largest_se = max(largest_se, d[1])
+        ses.append(d[1])
         worst = max(worst, max(abs(r["sigma_over_sqrt_n"] / c[0] - 1) for r in group))
     ns = sorted({int(r["n"]) for r in rows})
     original = "collapse, $N=200$--$10^4$"
@@ -533,9 +540,10 @@ def claim_collapse(data):
               f"from the common value {100 * worst:.1f}%")
     # With no drift, |a| + 1.645 se stays within the bound in 80% of runs when se <= bound / (1.645 + 1.2816).
     needed = COLLAPSE_DRIFT / (Z90 + 1.2815515655446004)
-    if largest_se > needed:
-        reason += (f"; showing collapse needs the exponent's se <= {needed:.3f} (here up to {largest_se:.3f}): "
-                   f"about {(largest_se / needed) ** 2:.0f} times the runs per point, or a wider span of N")
+    typical = sorted(ses)[len(ses) // 2]
+    if collapsed < tested and typical > needed:
+        reason += (f"; showing collapse needs the exponent's se <= {needed:.3f} (median over the rates here "
+                   f"{typical:.3f}): about {(typical / needed) ** 2:.0f} times the runs per point, or a wider span of N")
     return Result("collapse", "global", None, original, verdict, reproduced, method, reason,
                   {"passed": collapsed, "consistent": consistent, "tested": tested, "n_min": ns[0],
                    "n_max": tex.scientific(ns[-1]), "worst_percent": tex.number(100 * worst, 1),
@@ -655,6 +663,16 @@ def claim_kglob_peak(data):
               else "maximum at the edge of the sampled range")
     if interior and not clear:
         reason += f" (a clear peak needs {SHARP_Z:g})"
+    # A peak `size` times the level (the calibration's) is clear when the errors are at most
+    # size / (SHARP_Z sqrt 2) of the level: each run's k_glob error falls as 1/sqrt(runs).
+    size = RULES["calibration"]["claims"]["kglob_peak"]["size"]
+    rel = sorted(p[2] / p[1] for p in curve.points if p[2] and p[1] > 0)
+    if rel and not clear:
+        need = size / (SHARP_Z * math.sqrt(2))
+        med = rel[len(rel) // 2]
+        if med > need:
+            reason += (f"; a clear peak of {size:g} of the level needs errors <= {100 * need:.1f}% (median here "
+                       f"{100 * med:.1f}%): about {(med / need) ** 2:.0f} times the runs per point")
     return Result("kglob_peak", "global", None, original, verdict, reproduced, method, reason, numbers)
 
 
