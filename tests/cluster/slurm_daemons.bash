@@ -60,6 +60,10 @@ SlurmdTimeout=30
 NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
 CONF
+  # No cgroups: proctrack/linuxproc and task/none use none, but slurmd 22.05 still loads a cgroup plugin, and
+  # autodetect picks cgroup/v2, whose init needs a writable cgroup tree (absent in a chroot or container).
+  # The v1 plugin with no v1 hierarchy mounted initialises without one.
+  printf 'CgroupPlugin=cgroup/v1\n' > "$d/cgroup.conf"
   export SLURM_CONF=$d/slurm.conf
   munged --force --socket="$d/munge/munge.socket" --key-file="$d/munge/munge.key" \
     --pid-file="$d/munged.pid" --log-file="$d/log/munged.log" --seed-file="$d/munge/seed" \
