@@ -581,6 +581,7 @@ class ValueCalibration(unittest.TestCase):
         families = {(r["rule"], r["family"]) for r in self.rows}
         self.assertIn(("collapse", "off:drift_up"), families)
         self.assertIn(("k_jammed_range", "holds:high"), families)
+        self.assertIn(("chi_coincide_rcp", "off:below"), families)
 
     def test_false_claims_are_rarely_reproduced(self):
         for r in self.rows:

@@ -114,3 +114,7 @@ calibration:
     # at the middle of the RCP interval: a tent on the flat level, `size` times it high, falling to the level at
     # the sampled densities' ends (the original: "a clear peak at the RCP limit").
     kglob_peak: {size: 0.2}
+    # ln(chi_N / chi) on the run's own slope crossing zero two RCP-interval widths below or above the interval
+    # (the rule says "partly" within one) against crossing at its middle. Added after the default run of these
+    # rules was read: a calibration of the unchanged rule, not a change of it.
+    chi_coincide_rcp: {offset_widths: 2}

@@ -134,7 +134,7 @@ properties:
       claims:
         type: object
         additionalProperties: false
-        required: [k_poisson, k_jammed_range, collapse, kglob_peak]
+        required: [k_poisson, k_jammed_range, collapse, kglob_peak, chi_coincide_rcp]
         properties:
           k_poisson: {$ref: "#/$defs/levels"}
           k_jammed_range: {$ref: "#/$defs/levels"}
@@ -145,3 +145,9 @@ properties:
             required: [size]
             properties:
               size: {$ref: "#/$defs/positive"}
+          chi_coincide_rcp:
+            type: object
+            additionalProperties: false
+            required: [offset_widths]
+            properties:
+              offset_widths: {$ref: "#/$defs/positive"}

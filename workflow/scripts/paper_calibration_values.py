@@ -14,7 +14,7 @@ import math
 import paper_claims as pc
 import paper_stats as st
 
-RULES = ("k_poisson", "k_jammed_range", "collapse", "kglob_peak")
+RULES = ("k_poisson", "k_jammed_range", "collapse", "kglob_peak", "chi_coincide_rcp")
 
 
 class Synthetic(pc.Data):
@@ -153,6 +153,37 @@ class Case:
         size = spec["size"]
         self.families["holds:peak"] = make(lambda x: flat * (1 + size * max(0.0, 1 - abs(x - top) / width)))
         self.judge = pc.claim_kglob_peak
+
+
+    def _chi_coincide_rcp(self, spec):
+        """ln(chi_N / chi) on the run's own slope, crossing zero at the middle of the RCP interval (the claim) or
+        `offset_widths` interval widths below or above it (nulls); the global compactivity at the largest N is
+        redrawn around local * exp(that), the local curve kept."""
+        n, ratio = pc._global_vs_local(Synthetic({"points": self.points, "global": self.glob}))
+        line = st.weighted_line(ratio)
+        rows = [i for i, r in enumerate(self.glob) if r["n"] == n and r["chi_glob"] is not None and r["chi_glob_se"]]
+        local = Synthetic({"points": self.points, "global": []}).curve("points", "chi_moment", series=("ls_jammed",))
+        rows = [i for i in rows if st.interpolate(local, self.glob[i]["rho"]) is not None]
+        self.tested = len(rows) if line is not None else 0
+        if not self.tested:
+            return
+        mid, width = 0.5 * (pc.RCP[0] + pc.RCP[1]), pc.RCP[1] - pc.RCP[0]
+
+        def make(x0):
+            def draw(rng):
+                out = list(self.glob)
+                for i in rows:
+                    r = out[i]
+                    level = st.interpolate(local, r["rho"])[0]
+                    out[i] = redraw_global(r, "chi_glob", level * math.exp(line["slope"] * (r["rho"] - x0)), rng)
+                return Synthetic({"points": self.points, "global": out})
+            return draw
+
+        k = spec["offset_widths"]
+        self.families["off:below"] = make(mid - k * width)
+        self.families["off:above"] = make(mid + k * width)
+        self.families["holds:rcp"] = make(mid)
+        self.judge = pc.claim_chi_coincide
 
 
 def calibrate(cid, data, cal, rng, sims):

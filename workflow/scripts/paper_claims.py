@@ -894,6 +894,8 @@ def calibration_spec(cid):
         return f"drift $N^{{\\pm{COLLAPSE_DRIFT:g}}}$"
     if cid == "kglob_peak":
         return f"peak ${spec['size']:g}$"
+    if cid == "chi_coincide_rcp":
+        return f"crossing ${spec['offset_widths']:g}$ widths off"
     return "--"
 
 
