@@ -895,7 +895,7 @@ def calibration_spec(cid):
     if cid == "kglob_peak":
         return f"peak ${spec['size']:g}$"
     if cid == "chi_coincide_rcp":
-        return f"crossing ${spec['offset_widths']:g}$ widths off"
+        return f"cross ${spec['offset_widths']:g}$ widths off"
     return "--"
 
 
@@ -910,7 +910,7 @@ def write_calibration_table(results, path):
             f"$>{c.max_factor:g}$" if c.max_factor is not None else "--"
         fitted = c.branches_fitted if c.transition else "--"
         out.append(f"\\texttt{{\\detokenize{{{r.id}}}}} & {calibration_spec(r.id)} & "
-                   f"${100 * c.false:.1f}$ $[{100 * c.false_lo:.1f},{100 * c.false_hi:.1f}]$ ({tex.escape(c.false_family)}) & "
+                   f"${100 * c.false:.1f}$ $[{100 * c.false_lo:.1f},{100 * c.false_hi:.1f}]$ ({tex.escape(c.false_family.split(':')[-1])}) & "
                    f"${100 * c.partly:.0f}$ & ${100 * c.power:.1f}$ $[{100 * c.power_lo:.1f},{100 * c.power_hi:.1f}]$"
                    f" & {step} & {fitted} & {'capped' if c.cap else 'meets'} \\\\\n")
     tex.write_atomic(path, "".join(out))
