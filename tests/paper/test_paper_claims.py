@@ -566,14 +566,9 @@ class ValueCalibration(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
-        import random
-        import zlib
         data = pc.Data(FIXTURES)
         cls.cal = dict(pc.RULES["calibration"], simulations=200)
-        cls.rows = []
-        for cid in pcv.RULES:
-            rng = random.Random(cls.cal["seed"] * 1000003 + zlib.crc32(cid.encode()))
-            cls.rows += pcv.calibrate(cid, data, cls.cal, rng, 200)
+        cls.rows = [r for cid in pcv.RULES for r in pcv.calibrate(cid, data, cls.cal)]
         cls.summaries = pcal.summaries(cls.rows, cls.cal)
 
     def test_every_value_rule_is_calibrated(self):

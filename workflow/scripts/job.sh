@@ -10,7 +10,7 @@
 # A job killed at any point leaves either complete files or temporaries that snakemake's incomplete
 # marking and the next run discard; a sidecar is written last, so a file without one is never trusted.
 #
-# It runs once per job (about 1800 times in the default profile), so it starts as few processes as it can:
+# It runs once per job, so it starts as few processes as it can (its cost: make bench, section workflow):
 # temporaries are created by bash itself (noclobber: O_EXCL), directories only when missing, all sidecars
 # checked by one sha256sum (sums.sh names the culprit only when that fails), stderr copied only when a
 # failure is allowed. The files it leaves are the same bytes as ever.
@@ -151,7 +151,7 @@ fi
 
 if [ -n "$stdout" ]; then
   if [ -n "$timing" ] && [ $status -eq 0 ]; then
-    /usr/bin/python3 -S "$here/split_json.py" "$tmp_out" "$stdout" "$timing"  # -S: no site scan, 25 ms less
+    /usr/bin/python3 -S "$here/split_json.py" "$tmp_out" "$stdout" "$timing"  # -S: no site-packages scan at start
   else
     mv -- "$tmp_out" "$stdout"
     [ -z "$timing" ] || { temp_beside "$timing"; printf '{}\n' >> "$tmp"; mv -- "$tmp" "$timing"; }

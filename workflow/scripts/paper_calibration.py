@@ -203,12 +203,17 @@ def row(cid, family, factor, sims, counts, between, fitted, points):
                 between=between / sims, branches_fitted=fitted, points=points)
 
 
+def rule_rng(cal, cid):
+    """Each rule's own random stream: claims.yaml calibration.seed and the rule's name (same table, same bytes)."""
+    return random.Random(cal["seed"] * 1000003 + zlib.crc32(cid.encode()))
+
+
 def calibrate_rule(cid, data, cal, scan=True):
     spec = pc.TRANSITIONS[cid]
     claimed = pc.RULES["intervals"][spec["interval"]]
     rule = pc.transition_rule(cid)
     layout = Layout(data, spec)
-    rng = random.Random(cal["seed"] * 1000003 + zlib.crc32(cid.encode()))
+    rng = rule_rng(cal, cid)
     rows = []
     if layout.points() == 0:
         return rows
@@ -330,8 +335,7 @@ def main():
         for cid in pc.TRANSITIONS:
             rows += calibrate_rule(cid, data, cal)
         for cid in pcv.RULES:
-            rng = random.Random(cal["seed"] * 1000003 + zlib.crc32(cid.encode()))
-            rows += pcv.calibrate(cid, data, cal, rng, cal["simulations"])
+            rows += pcv.calibrate(cid, data, cal)
     except (TableError, paper_rules.RulesError) as e:
         die(str(e))
     write(rows, a.out, f"Calibration of the claims' rules on the layout and errors of {a.points} and {a.glob} "

@@ -186,9 +186,12 @@ class Case:
         self.judge = pc.claim_chi_coincide
 
 
-def calibrate(cid, data, cal, rng, sims):
-    """Rows of the calibration table (paper_calibration.COLUMNS) for one value rule; [] without its data."""
-    from paper_calibration import row
+def calibrate(cid, data, cal, sims=None):
+    """Rows of the calibration table (paper_calibration.COLUMNS) for one value rule, `sims` synthetic runs per
+    family (default calibration.simulations); [] without its data. Seeded as the transition rules are."""
+    from paper_calibration import row, rule_rng
+    rng = rule_rng(cal, cid)
+    sims = sims or cal["simulations"]
     case = Case(cid, data, cal["claims"][cid])
     if case.tested == 0:
         return []

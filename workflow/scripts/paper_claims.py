@@ -483,22 +483,18 @@ def _largest_n(rows):
 
 
 def drift_exponent(group):
-    """The exponent a of sigma_v(N)/sqrt(N) ~ N^a at one rate: weighted line of ln(value) on ln N, with its
-    standard error from the error bars (scaled up by the reduced chi^2 when the line fits worse than they
-    allow). None for fewer than two sizes."""
-    pts = [(math.log(r["n"]), math.log(r["sigma_over_sqrt_n"]), r["sigma_over_sqrt_n_se"] / r["sigma_over_sqrt_n"])
-           for r in group if r["sigma_over_sqrt_n"] > 0 and r["sigma_over_sqrt_n_se"]]
+    """The exponent a of sigma_v(N)/sqrt(N) ~ N^a at one rate and its standard error: the weighted line of
+    ln(value) on ln N (paper_stats.weighted_line, from three sizes); from two, the slope between them. None
+    for fewer than two sizes."""
+    pts = sorted((math.log(r["n"]), math.log(r["sigma_over_sqrt_n"]), r["sigma_over_sqrt_n_se"] / r["sigma_over_sqrt_n"])
+                 for r in group if r["sigma_over_sqrt_n"] > 0 and r["sigma_over_sqrt_n_se"])
     if len({p[0] for p in pts}) < 2:
         return None
-    w = [1 / s ** 2 for _, _, s in pts]
-    sw = sum(w)
-    mx = sum(wi * x for wi, (x, _, _) in zip(w, pts)) / sw
-    my = sum(wi * y for wi, (_, y, _) in zip(w, pts)) / sw
-    sxx = sum(wi * (x - mx) ** 2 for wi, (x, _, _) in zip(w, pts))
-    a = sum(wi * (x - mx) * (y - my) for wi, (x, y, _) in zip(w, pts)) / sxx
-    chi2 = sum(wi * (y - my - a * (x - mx)) ** 2 for wi, (x, y, _) in zip(w, pts))
-    scale = max(1.0, chi2 / (len(pts) - 2)) if len(pts) > 2 else 1.0
-    return a, math.sqrt(scale / sxx)
+    if len(pts) == 2:
+        (x1, y1, s1), (x2, y2, s2) = pts
+        return (y2 - y1) / (x2 - x1), math.hypot(s1, s2) / (x2 - x1)
+    line = st.weighted_line(st.Curve(pts))
+    return line["slope"], line["slope_se"]
 
 
 def claim_collapse(data):

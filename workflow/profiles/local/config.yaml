@@ -9,6 +9,6 @@ rerun-incomplete: true
 show-failed-logs: true
 # The greedy job selector, not the ILP one (snakemake's default when python3-pulp is installed, as Debian's
 # snakemake has it): the ILP runs a CBC solve in the main process before every batch of jobs, with the cores
-# idle meanwhile; this workflow has no temporary files for it to optimise. Measured on 60 trivial jobs on 2
-# cores: 7.4 s wall and 4.0 CPU s with ILP, 3.0 s and 1.7 CPU s greedy (docs/performance.md, "Workflow").
+# idle meanwhile; this workflow has no temporary files for it to optimise (measured: docs/performance.md,
+# "Workflow"; make bench, section workflow).
 scheduler: greedy
