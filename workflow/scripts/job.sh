@@ -60,33 +60,17 @@ done
 shopt -u nullglob
 [ ${#stale[@]} -eq 0 ] || rm -f -- "${stale[@]}"
 
-# Every temporary: beside its target, exclusive (noclobber opens with O_EXCL) under a name no one can predict
-# (<file>.tmp.<host>.<pid>.<96 random bits>), with the mode a plain create gives; a target that exists and is
-# not a regular file is refused (docs/io-rules.md).
-host=${HOSTNAME//[^A-Za-z0-9-]/_}
-temps=()
-cleanup() {
-  local left=() t
-  for t in "${temps[@]}"; do [ ! -e "$t" ] || left+=("$t"); done
-  [ ${#left[@]} -eq 0 ] || rm -f -- "${left[@]}"
-}
-trap cleanup EXIT
-temp_beside() {
+# Every temporary: beside its target (sums_lib.bash: exclusive, unpredictable, the mode of a plain create); a
+# target that exists and is not a regular file is refused (docs/io-rules.md).
+source "$here/sums_lib.bash"
+sums_who=job.sh
+trap sums_cleanup EXIT
+refuse_odd() {
   if [ -L "$1" ] || { [ -e "$1" ] && [ ! -f "$1" ]; }; then
     echo "job.sh: refusing to write $1: it exists and is not a regular file" >&2; exit 1
   fi
-  local random
-  # $SRANDOM: 32 bits from getrandom(2) (bash >= 5.1); older shells take 64 bits from /dev/urandom
-  if [ -n "${SRANDOM:-}" ]; then printf -v random '%08x%08x%08x' "$SRANDOM" "$SRANDOM" "$SRANDOM"
-  else random=$(od -An -N12 -tx1 /dev/urandom); random=${random//[^0-9a-f]/}; fi
-  tmp=$1.tmp.$host.$$.$random
-  set -o noclobber
-  if ! { true > "$tmp"; } 2> /dev/null; then
-    echo "job.sh: cannot create a temporary beside $1" >&2; exit 1
-  fi
-  set +o noclobber
-  temps+=("$tmp")
 }
+temp_beside() { refuse_odd "$1"; sums_temp "$1"; }
 # The outputs' folders (only those missing: a mkdir is a process).
 for f in "$stdout" "$timing" "$rusage" "$seal" "$allow"; do
   [ -z "$f" ] || [ "${f%/*}" = "$f" ] || [ -d "${f%/*}" ] || mkdir -p -- "${f%/*}"
@@ -164,13 +148,6 @@ if [ -n "$seal" ]; then
     # After an allowed failure the command's own outputs may not exist: seal what does.
     if [ -e "$f" ] || [ -z "$allow" ]; then present+=("$f"); fi
   done
-  for f in "${present[@]}"; do
-    case $f in /*) echo "sums.sh: $f: paths must be repository-relative" >&2; exit 2 ;; esac
-    [ -f "$f" ] || { echo "sums.sh: $f: no such file to seal" >&2; exit 1; }
-  done
-  [ ${#present[@]} -gt 0 ] || { echo "sums.sh: nothing to seal into $seal" >&2; exit 2; }
-  # as sums.sh seal, in this process: an exclusive temporary beside the sidecar, renamed into place
-  temp_beside "$seal"
-  sha256sum -- "${present[@]}" >> "$tmp"
-  mv -T -- "$tmp" "$seal"
+  refuse_odd "$seal"
+  sums_seal "$seal" "${present[@]}"
 fi

@@ -5,29 +5,16 @@
 #   sums.sh seal SUMS FILE...   write SUMS (atomically) with one line per FILE
 #   sums.sh check SUMS...       rehash the files SUMS lists; name every mismatch or missing file; exit 1 if any
 set -euo pipefail
+here=${0%/*}
+[ "$here" != "$0" ] || here=.
+source "$here/sums_lib.bash"
+sums_who=sums.sh
+trap sums_cleanup EXIT
 cmd=${1:-}; shift || true
 case $cmd in
   seal)
     sums=$1; shift
-    [ $# -gt 0 ] || { echo "sums.sh: nothing to seal into $sums" >&2; exit 2; }
-    for f in "$@"; do
-      case $f in /*) echo "sums.sh: $f: paths must be repository-relative" >&2; exit 2 ;; esac
-      [ -f "$f" ] || { echo "sums.sh: $f: no such file to seal" >&2; exit 1; }
-    done
-    [ "${sums%/*}" = "$sums" ] || [ -d "${sums%/*}" ] || mkdir -p -- "${sums%/*}"
-    # exclusive, unpredictable temporary beside the sidecar (noclobber opens with O_EXCL), as job.sh's;
-    # removed on failure
-    # $SRANDOM: 32 bits from getrandom(2) (bash >= 5.1); older shells take 64 bits from /dev/urandom
-    if [ -n "${SRANDOM:-}" ]; then printf -v random '%08x%08x%08x' "$SRANDOM" "$SRANDOM" "$SRANDOM"
-    else random=$(od -An -N12 -tx1 /dev/urandom); random=${random//[^0-9a-f]/}; fi
-    tmp=$sums.tmp.${HOSTNAME//[^A-Za-z0-9-]/_}.$$.$random
-    set -o noclobber
-    { true > "$tmp"; } 2> /dev/null || { echo "sums.sh: cannot create a temporary beside $sums" >&2; exit 1; }
-    set +o noclobber
-    trap 'rm -f -- "$tmp"' EXIT
-    sha256sum -- "$@" >> "$tmp"
-    mv -T -- "$tmp" "$sums"
-    trap - EXIT
+    sums_seal "$sums" "$@"
     ;;
   check)
     bad=0
