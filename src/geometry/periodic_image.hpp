@@ -23,6 +23,9 @@ constexpr std::uint8_t opposite_image(std::uint8_t code) { return std::uint8_t(2
 // error outside at most, always satisfy).
 inline int image_shift(double d) { return d > 0.5 ? 1 : (d < -0.5 ? -1 : 0); }
 inline double nearest_image(double d) { return d > 0.5 ? d - 1.0 : (d < -0.5 ? d + 1.0 : d); }
+// The same value to the bit (d - 0.0 is d, d - -1.0 is d + 1.0), without a branch: for loops where a wrapped
+// pair is rare but unpredictable.
+inline double nearest_image_branchless(double d) { return d - double(int(d > 0.5) - int(d < -0.5)); }
 
 // A cell coordinate c in -1 .. n (one step outside 0 .. n-1 at most) of a grid of n cells per side: the box
 // offset it lies in (-1, 0, 1) and the coordinate inside the box, c - offset * n.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "generate/ls/collision_law.hpp"
+#include "generate/ls/engine_impl.hpp"
 #include "generate/ls/pair_prediction.hpp"
 #include "util/rng.hpp"
 
@@ -137,4 +138,41 @@ TEST_CASE("test_generate_ls_kernels collision law guard always opens the pair", 
   // At G = 0 a separating pair is left alone, an approaching one reflects.
   CHECK(collision_outcome(0.1, 1.0, 1.0, 0.0).impulse == 0.0);
   CHECK(collision_outcome(-0.1, 1.0, 1.0, 0.0).impulse == Approx(0.1));
+}
+
+TEST_CASE("test_generate_ls_kernels the branch-free screen rejects only pairs the exact test rejects",
+          "[generate][ls]") {
+  // Near-contact pairs as at jamming, partners' own events and the best time so far both spread around the
+  // contact times: a screened-out pair must come out kNever from sooner_contact whatever `best` is.
+  Rng rng(11);
+  const double sigma = 0.05, rate = 0.01, t0 = 0.3;
+  int screened = 0, kept = 0, kept_and_sooner = 0, wrong = 0;
+  for (int trial = 0; trial < 200000; ++trial) {
+    Body bi{}, bj{};
+    double r[3];
+    double len = 0;
+    for (int k = 0; k < 3; ++k) {
+      r[k] = rng.normal();
+      len += r[k] * r[k];
+      bi.v[k] = rng.normal();
+      bj.v[k] = rng.normal();
+    }
+    const double scale = sigma * (1.0 + std::pow(10.0, -12.0 * rng.uniform())) / std::sqrt(len);
+    for (double& c : r) c *= scale;
+    bj.event_time = t0 + 1e-3 * rng.uniform() * (trial % 7 == 0 ? 1e9 : 1.0);
+    const double best = trial % 3 == 0 ? kNever : t0 + 1e-3 * rng.uniform();
+    const bool out = screened_out(r, bi, bj, sigma, rate, t0);
+    const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
+    if (out) {
+      ++screened;
+      wrong += t != kNever;
+    } else {
+      ++kept;
+      kept_and_sooner += t < kNever;
+    }
+  }
+  CHECK(wrong == 0);
+  // Both branches are exercised: the screen rejects many pairs, and many it keeps do collide sooner.
+  CHECK(screened > 50000);
+  CHECK(kept_and_sooner > 10000);
 }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <vector>
 
@@ -40,6 +41,19 @@ TEST_CASE("test_geometry_cell_list image codes invert", "[geometry]") {
     CHECK(e == Approx(d - image_shift(d)).margin(1e-15));
     CHECK(std::abs(e - d - std::nearbyint(e - d)) < 1e-15);  // differs from d by whole boxes
   }
+  // The branch-free form gives the same bits (the LS predictions rely on it), signed zeros and the edges
+  // +-1/2 included, and on random differences of two points of [0, 1).
+  const auto same_bits = [](double d) {
+    const double a = nearest_image(d), b = nearest_image_branchless(d);
+    return std::memcmp(&a, &b, sizeof a) == 0;
+  };
+  for (double d : {-0.0, 0.0, 0.5, -0.5, std::nextafter(0.5, 1.0), std::nextafter(-0.5, -1.0),
+                   std::nextafter(0.5, 0.0), std::nextafter(-0.5, 0.0), 1e-300, -1e-300, 0.999999, -0.999999})
+    CHECK(same_bits(d));
+  Rng rng(7);
+  int differing = 0;
+  for (int k = 0; k < 100000; ++k) differing += !same_bits(rng.uniform() - rng.uniform());
+  CHECK(differing == 0);
   CHECK(wrap_cell(-1, 5).cell == 4);
   CHECK(wrap_cell(-1, 5).image == -1);
   CHECK(wrap_cell(5, 5).cell == 0);

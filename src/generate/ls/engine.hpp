@@ -164,6 +164,8 @@ class Engine {
     std::uint8_t image;
   };
   std::vector<Candidate> candidates_;
+  // The candidates of a prediction that survive the branch-free screen (indices into the candidates or list).
+  std::vector<std::uint32_t> survivors_;
   NeighbourLists lists_;
   double now_ = 0, r0_ = 0, growth_rate_ = 0;
   EngineCounters counters_;

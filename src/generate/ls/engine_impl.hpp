@@ -34,6 +34,22 @@ inline bool cannot_beat(double a, double b, double c, double limit) {
   return t < best && t < bj.event_time ? t : kNever;
 }
 
+// True when j certainly cannot touch i before j's own pending event: opening for ever, or cannot_beat with
+// the limit of j's event alone. Then sooner_contact(r, ...) is kNever whatever `best` is (cannot_beat only
+// strengthens as its limit falls), so the predictions screen their candidates with it first, without a branch
+// per candidate: near jamming the signs of a and b are coin flips, and a mispredicted branch cost more than
+// the arithmetic. The survivors get the exact test in their original order: the same result to the bit.
+[[gnu::always_inline]] inline bool screened_out(const double r[3], const Body& bi, const Body& bj, double sigma,
+                                                double rate, double t0) {
+  const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
+  const double b = r[0] * vx + r[1] * vy + r[2] * vz - sigma * rate;
+  const double a = vx * vx + vy * vy + vz * vz - rate * rate;
+  const double c = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sigma * sigma;
+  const bool opening = (b >= 0.0) & (a >= 0.0);
+  const bool late = (a > 0.0) & (c > 0.0) & (b < 0.0) & (c >= -2.0 * b * (bj.event_time - t0));
+  return opening | late;
+}
+
 template <class Calendar>
 Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius,
                          double growth_rate, int cells_per_side)
@@ -162,18 +178,34 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   }
   const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
   const double rate = 2.0 * growth_rate_;
+  const auto relative = [&](std::uint32_t s, double r[3]) {
+    double off[3];
+    image_offset(cand[s].image, off);
+    double xj[3];
+    body_[cand[s].j].position_at(t0, xj);
+    r[0] = xi[0] - (xj[0] + off[0]);  // written out: GCC -O2 keeps a 3-trip loop rolled
+    r[1] = xi[1] - (xj[1] + off[1]);
+    r[2] = xi[2] - (xj[2] + off[2]);
+  };
+  if (survivors_.size() < m) survivors_.resize(m);
+  std::uint32_t* kept = survivors_.data();
+  std::uint32_t n_kept = 0;
+  for (std::uint32_t s = 0; s < m; ++s) {
+    double r[3];
+    relative(s, r);
+    kept[n_kept] = s;
+    n_kept += !screened_out(r, bi, body_[cand[s].j], sigma, rate, t0);
+  }
   double best = kNever;
   std::uint32_t partner = 0;
   std::uint8_t image = 0;
   bool found = false;
-  for (std::uint32_t s = 0; s < m; ++s) {
+  for (std::uint32_t q = 0; q < n_kept; ++q) {
+    const std::uint32_t s = kept[q];
     const std::uint32_t j = cand[s].j;
-    double off[3];
-    image_offset(cand[s].image, off);
     const Body& bj = body_[j];
-    double xj[3];
-    bj.position_at(t0, xj);
-    const double r[3] = {xi[0] - (xj[0] + off[0]), xi[1] - (xj[1] + off[1]), xi[2] - (xj[2] + off[2])};
+    double r[3];
+    relative(s, r);
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;
@@ -234,12 +266,27 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   const std::uint32_t count = lists_.count(i);
   // The neighbours' lines are the latency of this loop: ask for all of them at once.
   for (std::uint32_t s = 0; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
-  for (std::uint32_t s = 0; s < count; ++s) {
-    const std::uint32_t j = list[s];
-    const Body& bj = body_[j];
+  const auto relative = [&](std::uint32_t j, double r[3]) {
     double xj[3];
-    bj.position_at(t0, xj);
-    const double r[3] = {nearest_image(xi[0] - xj[0]), nearest_image(xi[1] - xj[1]), nearest_image(xi[2] - xj[2])};
+    body_[j].position_at(t0, xj);
+    r[0] = nearest_image_branchless(xi[0] - xj[0]);
+    r[1] = nearest_image_branchless(xi[1] - xj[1]);
+    r[2] = nearest_image_branchless(xi[2] - xj[2]);
+  };
+  if (survivors_.size() < count) survivors_.resize(count);
+  std::uint32_t* kept = survivors_.data();
+  std::uint32_t n_kept = 0;
+  for (std::uint32_t s = 0; s < count; ++s) {
+    double r[3];
+    relative(list[s], r);
+    kept[n_kept] = list[s];
+    n_kept += !screened_out(r, bi, body_[list[s]], sigma, rate, t0);
+  }
+  for (std::uint32_t q = 0; q < n_kept; ++q) {
+    const std::uint32_t j = kept[q];
+    const Body& bj = body_[j];
+    double r[3];
+    relative(j, r);
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;
