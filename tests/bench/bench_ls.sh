@@ -15,7 +15,8 @@
 # public source by its own instructions; it is run as `spheres input` in a scratch directory, the input file in
 # its "name = value" order (eventspercycle 20, N, initialpf 0, maxpf 0.74, temp 0.2 (its example; velocities
 # are rescaled to <v^2> = 1 after the first cycle anyway), growthrate, maxpressure 1e12, new, write.dat,
-# stats.dat), its CPU time by /usr/bin/time and its collisions from the last "# collisions = " it prints.
+# stats.dat), its CPU time by /usr/bin/time; it prints no collision count, so its packing fraction and its
+# events (counted as ours are) come from the last line of its stats.dat (pf, pressure, energy change, events).
 set -euo pipefail
 BENCH_BIN=${BENCH_BIN:-$(dirname "$0")/../../build/bench}
 RUN="$BENCH_BIN/bench_generate_ls_run"
@@ -55,7 +56,7 @@ row calendar 10000 0.0232
 # The target row, from a fresh run of the reference case, and the reference code on the same jam.
 load=$(cut -d' ' -f1 /proc/loadavg)
 IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$("$RUN" "$TARGET_N" "$TARGET_G" 1)"
-ref_cpu=not_measured ref_coll="" ref_rate="" ref_load=""
+ref_cpu=not_measured ref_phi="" ref_events="" ref_rate="" ref_load=""
 if [ -n "${REFERENCE_LS:-}" ]; then
   [ -x "$REFERENCE_LS" ] || { echo "granpack bench: REFERENCE_LS='$REFERENCE_LS' is not an executable" >&2; exit 1; }
   ref_dir=$(mktemp -d)
@@ -65,17 +66,18 @@ if [ -n "${REFERENCE_LS:-}" ]; then
   ref_load=$(cut -d' ' -f1 /proc/loadavg)
   (cd "$ref_dir" && /usr/bin/time -f '%U %S' -o time.txt "$REFERENCE_LS" input > stdout.txt)
   ref_cpu=$(awk '{printf "%.2f", $1 + $2}' "$ref_dir/time.txt")
-  ref_coll=$(grep -o '# collisions = [0-9]*' "$ref_dir/stdout.txt" | tail -1 | grep -o '[0-9]*$' || true)
-  [ -n "$ref_coll" ] && ref_rate=$(awk -v c="$ref_coll" -v s="$ref_cpu" 'BEGIN {printf "%.4g", c / s}')
+  read -r ref_phi _ _ ref_events < <(tail -n 1 "$ref_dir/stats.dat") || true
+  [ -n "$ref_events" ] || { echo "granpack bench: the reference wrote no stats.dat line" >&2; exit 1; }
+  ref_rate=$(awk -v e="$ref_events" -v s="$ref_cpu" 'BEGIN {printf "%.4g", e / s}')
   rm -rf "$ref_dir"
 fi
 speedup=not_measured
 [ "$ref_cpu" != not_measured ] && speedup=$(awk -v r="$ref_cpu" -v c="$cpu" 'BEGIN {printf "%.3f", r / c}')
 awk -v phi="$phi" -v coll="$coll" -v cpu="$cpu" -v cps="$cps" -v sp="$speedup" -v load="$load" -v n="$TARGET_N" -v g="$TARGET_G" \
   'BEGIN { printf "target\t%s\t%s\t%g\tcalendar_queue\tspeedup_vs_reference=%s\t%s\t%s\t\t%s\t%s\t\t\t\t\t%s\n", n, g, 2 * g, sp, phi, coll, cpu, cps, load }'
-printf 'reference\t%s\t%s\t%s\tskoge_donev_2006\t%s\t\t%s\t\t%s\t%s\t\t\t\t\t%s\n' "$TARGET_N" "$TARGET_G" \
+printf 'reference\t%s\t%s\t%s\tskoge_donev_2006\t%s\t%s\t\t%s\t%s\t\t%s\t\t\t\t\t%s\n' "$TARGET_N" "$TARGET_G" \
   "$(awk -v g="$TARGET_G" 'BEGIN {print 2 * g}')" "$([ "$ref_cpu" = not_measured ] && echo not_measured || echo measured)" \
-  "$ref_coll" "$([ "$ref_cpu" = not_measured ] && echo "" || echo "$ref_cpu")" "$ref_rate" "$ref_load"
+  "$ref_phi" "$ref_events" "$([ "$ref_cpu" = not_measured ] && echo "" || echo "$ref_cpu")" "$ref_rate" "$ref_load"
 calib=$("$BENCH_BIN/bench_util_calibrate")
 load=$(cut -d' ' -f1 /proc/loadavg)
 printf 'calibration\t\t\t\t\titerations_per_second\t\t\t\t\t%s\t\t\t\t\t%s\n' "$(awk '$1 == "calibration_loop" {print $2}' <<< "$calib")" "$load"

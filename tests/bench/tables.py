@@ -77,6 +77,10 @@ def ls_rows(rows):
         out.append(row("ls", f"target jam G={target['growth_rate']}", int(target["n"]), cpu,
                        num(target["collisions_per_second"]), "collisions/s", "Skoge et al. 2006 (REFERENCE_LS)",
                        ref_cpu, ref_cpu / cpu if ref_cpu and cpu else None, target["load_average"]))
+        if measured:  # the reference itself: its phi says it made the same jam; it counts events, not collisions
+            out.append(row("ls", f"reference code, same jam (phi {float(ref['packing_fraction']):.4f}; ours "
+                           f"{float(target['packing_fraction']):.4f})", int(ref["n"]), ref_cpu, num(ref["events_per_second"]),
+                           "events/s", load=ref["load_average"]))
     return out
 
 

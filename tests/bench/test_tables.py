@@ -45,16 +45,19 @@ class Tables(unittest.TestCase):
     def test_speedups_from_the_same_run(self):
         target = ["target", 10000, 0.0232, 0.0464, "calendar_queue", "speedup_vs_reference=8.000", 0.6288,
                   8e6, "", 5.0, 1.6e6, "", "", "", "", 3.1]
-        ref = ["reference", 10000, 0.0232, 0.0464, "skoge_donev_2006", "measured", "", 9e6, "", 40.0, 2.25e5,
-               "", "", "", "", 3.2]
+        # As bench_ls.sh writes it: phi and events from the reference's stats.dat, no collision count.
+        ref = ["reference", 10000, 0.0232, 0.0464, "skoge_donev_2006", "measured", 0.6290, "", 1.9e7, 40.0, "",
+               4.75e5, "", "", "", 3.2]
         vor = [["poisson", 1000, "granpack", 0.02, 0.02, 5e4, 10, 1.5, 1.25, 2],
                ["poisson", 1000, "voro++", 0.03, 0.03, 3.3e4, 3, 1.0, "NA", 2],
                ["poisson", 100000, "granpack", 2.0, 2.0, 5e4, 100, 1.2, 1.1, 2],
                ["poisson", 100000, "voro++", 2.4, 2.4, 4.2e4, 12, 1.0, "NA", 2]]
         summary, md = self.run_tables([target, ref], vor)
         ls = [r for r in summary if r["engine"] == "ls"]
-        self.assertEqual(len(ls), 1)
+        self.assertEqual(len(ls), 2)
         self.assertAlmostEqual(float(ls[0]["speedup"]), 40.0 / 5.0, places=12)
+        self.assertEqual((ls[1]["cpu_seconds"], ls[1]["rate_unit"]), ("40", "events/s"))
+        self.assertIn("phi 0.6290; ours 0.6288", ls[1]["case"])
         v = [r for r in summary if r["engine"] == "voronoi"]
         self.assertEqual([float(r["speedup"]) for r in v], [1.25, 1.1])  # the paired median, as recorded
         self.assertIn("b = 1", md)  # 0.02 -> 2.0 s over 1e3 -> 1e5: exponent exactly 1
