@@ -106,6 +106,7 @@ int cmd_cna(int argc, char** argv) {
       .value("--out", "C.h5", "write the q counts per cutoff (written atomically)")
       .flag("--json", "print one JSON object on stdout")
       .value("--margin", "M", "bounded samples: interior margin in d (default 2; ignored when periodic)");
+  declare_timing_option(o);
   if (!o.parse(argc, argv)) return 0;
   const auto start = std::chrono::steady_clock::now();
   // The stages (read, validate, grid, graph, counts) allocate and free arrays of tens of MB in turn. Keep
@@ -124,6 +125,8 @@ int cmd_cna(int argc, char** argv) {
   if (margin < 0) throw UsageError("--margin must be non-negative, got " + shortest_decimal(margin));
   const std::string input = o.positional_arg(0);
   if (o.has("--out")) check_output_target(o.get_string("--out"), {input});
+  check_timing_target(o, {input}, o.has("--out") ? std::vector<std::string>{o.get_string("--out")}
+                                                 : std::vector<std::string>{});
 
   const Packing packing = read_packing(input);
   warn_if_costly(packing, *std::max_element(cutoffs.begin(), cutoffs.end()));
@@ -158,7 +161,7 @@ int cmd_cna(int argc, char** argv) {
     }
     j.set("crystalline_fraction", fits ? Json(crystalline) : Json());
     j.set("wall_seconds", seconds);
-    print_json(j);
+    print_json(std::move(j), o);
   } else if (!o.has("--out")) {
     print_table(r);
   }

@@ -42,6 +42,7 @@ int cmd_generate_poisson(int argc, char** argv) {
       .value("--box", "L", "cube side in sphere diameters, in [1e-50, 1e50] (default: packing fraction 1e-6)")
       .value("--out", "F.h5", "output packing (written atomically)")
       .flag("--json", "print a JSON summary on stdout");
+  declare_timing_option(o);
   if (!o.parse(argc, argv)) return 0;
   const auto start = std::chrono::steady_clock::now();
   const std::int64_t n = o.get_int("--n");
@@ -49,6 +50,7 @@ int cmd_generate_poisson(int argc, char** argv) {
   const std::uint64_t seed = o.get_seed("--seed");
   const std::string out = o.get_string("--out");
   check_output_target(out);
+  check_timing_target(o, {}, {out});
   const std::optional<double> box = o.get_optional_double("--box");
   if (box && !(*box >= kMinBoxSide && *box <= kMaxBoxSide))
     throw UsageError("--box must lie in [1e-50, 1e50] d, got " + format_double(*box));
@@ -61,7 +63,7 @@ int cmd_generate_poisson(int argc, char** argv) {
     j.set("packing_fraction", p.packing_fraction());
     j.set("box", *p.box);
     j.set("wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    print_json(j);
+    print_json(std::move(j), o);
   }
   return 0;
 }

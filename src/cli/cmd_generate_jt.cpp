@@ -35,6 +35,7 @@ int cmd_generate_jt(int argc, char** argv) {
                                   "closest pair as usual (summary stop_reason sweep_limit)")
       .value("--out", "F.h5", "output packing (written atomically)")
       .flag("--json", "print a JSON summary on stdout");
+  declare_timing_option(o);
   declare_progress_options(o);
   if (!o.parse(argc, argv)) return 0;
   const auto start = std::chrono::steady_clock::now();
@@ -52,6 +53,7 @@ int cmd_generate_jt(int argc, char** argv) {
   }
   const std::string out = o.get_string("--out");
   check_output_target(out);
+  check_timing_target(o, {}, {out});
 
   JtResult r;
   {
@@ -91,7 +93,7 @@ int cmd_generate_jt(int argc, char** argv) {
     j.set("contracted", r.contracted);  // a JSON boolean; the HDF5 attribute is 1/0
     j.set("list_builds", static_cast<long long>(r.list_builds));
     j.set("wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    print_json(j);
+    print_json(std::move(j), o);
   }
   return 0;
 }

@@ -45,6 +45,7 @@ int cmd_generate_ls(int argc, char** argv) {
       .value("--max-events", "M", "stop after M events even if not jammed (stop_reason event_limit)")
       .value("--out", "F.h5", "output packing (written atomically)")
       .flag("--json", "print a JSON summary on stdout");
+  declare_timing_option(o);
   declare_progress_options(o);
   if (!o.parse(argc, argv)) return 0;
   const auto wall0 = std::chrono::steady_clock::now();
@@ -69,6 +70,7 @@ int cmd_generate_ls(int argc, char** argv) {
   const std::string out = o.get_string("--out");
   validate(p);
   check_output_target(out);
+  check_timing_target(o, {}, {out});
 
   Progress progress("generate ls", progress_settings(o));
   double log_z0 = NAN;  // log of the first reduced pressure seen
@@ -102,7 +104,7 @@ int cmd_generate_ls(int argc, char** argv) {
     j.set("cpu_seconds", cpu);
     j.set("collisions_per_second", cpu > 0 ? double(r.stats.collisions) / cpu : 0.0);
     j.set("events_per_second", cpu > 0 ? double(r.stats.events) / cpu : 0.0);
-    print_json(j);
+    print_json(std::move(j), o);
   }
   return 0;
 }

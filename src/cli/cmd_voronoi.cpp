@@ -29,12 +29,14 @@ int cmd_voronoi(int argc, char** argv) {
       .value("--margin", "M", "bounded samples: distance from the hull, in d, a grain needs for a cell (>= 0,"
                               " default 2; hull grains never get one; ignored when periodic)")
       .flag("--json", "print the summary as one JSON object on stdout");
+  declare_timing_option(o);
   if (!o.parse(argc, argv)) return 0;
   const auto start = std::chrono::steady_clock::now();
   const std::string in = o.positional_arg(0), out = o.get_string("--out");
   const double margin = o.get_double("--margin", 2.0);
   if (!(margin >= 0)) throw UsageError("--margin must be non-negative, got " + format_double(margin));
   check_output_target(out, {in});
+  check_timing_target(o, {in}, {out});
   const Packing p = read_packing(in);
   VoronoiCells cells;
   if (p.periodic()) {
@@ -79,7 +81,7 @@ int cmd_voronoi(int argc, char** argv) {
     j.set("exact_circumcentres", static_cast<long long>(cells.exact_circumcentres));
     j.set("tetrahedra", static_cast<long long>(cells.tetrahedra));
     j.set("wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    print_json(j);
+    print_json(std::move(j), o);
   }
   return 0;
 }

@@ -37,6 +37,15 @@ class Json {
   // Object: set (replacing an existing key, keeping its place) and look up.
   Json& set(const std::string& key, Json value);
   const Json* get(const std::string& key) const;
+  // Object: moves the top-level keys that `pick` selects, in their order, out into a new object.
+  template <class Pick>
+  Json take_keys(Pick pick) {
+    auto& obj = std::get<Object>(v_);
+    Object taken, kept;
+    for (auto& kv : obj) (pick(kv.first) ? taken : kept).push_back(std::move(kv));
+    obj = std::move(kept);
+    return Json(std::move(taken));
+  }
   // Array: append.
   Json& push(Json value);
 

@@ -7,19 +7,27 @@ JOB=$SRC/workflow/scripts/job.sh
 umask 022
 mkdir -p in
 
-# 1. Success: stdout split into the stored JSON and the timing record, GNU time's record, the sidecar.
-mkdir -p out && printf stale > out/o.json.tmp.oldhost.1.abc
+# 1. Success: stdout stored, the command's own timing record kept (an old one removed first), GNU time's
+#    record, the sidecar.
+mkdir -p out t && printf stale > out/o.json.tmp.oldhost.1.abc && printf '{"old": 1}\n' > t/o.json
 expect_ok "a job runs" "$JOB" --stdout out/o.json --timing t/o.json --rusage r/o.tsv --seal s/o.sha256 \
-  --sealed out/o.json -- printf '{"n": 3, "x": 1.0000000000000002, "wall_seconds": 0.5, "pairs_per_second": 7}\n'
+  --sealed out/o.json -- sh -c 'test ! -e t/o.json && printf "{\"wall_seconds\": 0.5}\n" > t/o.json &&
+  printf "{\"n\": 3, \"x\": 1.0000000000000002}\n"'
 [ "$(cat out/o.json)" = '{"n": 3, "x": 1.0000000000000002}' ] || fail "stored JSON: $(cat out/o.json)"
-[ "$(cat t/o.json)" = '{"wall_seconds": 0.5, "pairs_per_second": 7}' ] || fail "timing JSON: $(cat t/o.json)"
+[ "$(cat t/o.json)" = '{"wall_seconds": 0.5}' ] || fail "timing JSON: $(cat t/o.json)"
 [ "$(head -n 1 r/o.tsv)" = "$(printf 'wall_s\tuser_s\tsys_s\tmax_rss_kb')" ] || fail "rusage header: $(head -n 1 r/o.tsv)"
 [ "$(wc -l < r/o.tsv)" -eq 2 ] || fail "rusage lines: $(cat r/o.tsv)"
 [ "$(cat s/o.sha256)" = "$(sha256sum out/o.json)" ] || fail "sidecar: $(cat s/o.sha256)"
 [ "$(stat -c %a out/o.json)" = 644 ] || fail "mode $(stat -c %a out/o.json), a plain create under umask 022 gives 644"
 [ ! -e out/o.json.tmp.oldhost.1.abc ] || fail "a stale temporary was kept"
 ls out t r s | grep -q '\.tmp\.' && fail "a temporary was left: $(ls out t r s)"
-echo "ok: outputs, split, record, sidecar, mode; stale temporary removed"
+echo "ok: outputs, timing record, rusage record, sidecar, mode; stale temporary and old record removed"
+"$JOB" --stdout out/n.json --timing t/n.json -- printf '{}\n' > /dev/null 2> err.txt && fail "a missing timing record passed"
+grep -q "wrote no timing record t/n.json" err.txt || fail "the missing record is not named: $(cat err.txt)"
+expect_ok "an allowed failure's timing record" "$JOB" --allow-failure st/t.json --stdout out/t.json --timing t/t.json \
+  -- sh -c 'exit 5'
+[ "$(cat t/t.json)" = '{}' ] || fail "allowed failure's timing record: $(cat t/t.json)"
+echo "ok: a success without its timing record fails; an allowed failure gets {}"
 
 # 2. The inputs' sidecars are checked: a changed input stops the job before it runs, naming the file.
 printf 'data\n' > in/a.txt

@@ -1,7 +1,6 @@
 """Unit tests of the workflow's aggregation scripts (standard library unittest, run by Debian's
 /usr/bin/python3 through tests/cli/workflow_scripts.sh). Each asserts a number against an exact or
 statistical reference with its tolerance justified."""
-import json
 import math
 import os
 import random
@@ -21,7 +20,6 @@ import compare_manifest  # noqa: E402
 import lattice  # noqa: E402
 import paper_numbers  # noqa: E402
 import precision  # noqa: E402
-import split_json  # noqa: E402
 import wf  # noqa: E402
 
 ROOT = os.path.join(HERE, "..", "..")
@@ -150,18 +148,6 @@ class Files(unittest.TestCase):
         with self.assertRaises(SystemExit) as e:
             wf.check(["a.sha256"])
         self.assertIn("a.txt: MISMATCH", str(e.exception))
-
-    def test_split_json_keeps_number_text(self):
-        with open("raw.json", "w") as f:
-            f.write('{"n": 10, "packing_fraction": 0.56200000000000006, "wall_seconds": 1.5, '
-                    '"collisions_per_second": 2e5, "p": {"2": 0.10000000000000001}}\n')
-        split_json.main("raw.json", "kept.json", "timing.json")
-        kept = open("kept.json").read()
-        self.assertIn("0.56200000000000006", kept)  # not re-rounded to 0.562
-        self.assertNotIn("wall_seconds", kept)
-        self.assertEqual(json.load(open("timing.json")), {"wall_seconds": 1.5, "collisions_per_second": 2e5})
-        self.assertEqual(json.load(open("kept.json"))["p"], {"2": 0.1})
-        self.assertFalse(os.path.exists("raw.json"))
 
     def test_precision_rows_apart_above_rcp(self):
         # Three disordered points and three polycrystalline (rho > 0.655). RCP level of k: the mean of the two

@@ -30,7 +30,7 @@ rule voronoi:
     shell:
         "{params.job} --check {input.sums} --stdout {output.json} --timing {output.timing}"
         " --rusage {output.rusage} --seal {output.sums} --sealed {output.json} --sealed {output.volumes} --"
-        " {input.granpack} voronoi {input.h5} {params.margin} --out {output.volumes} --json 2> {log}"
+        " {input.granpack} voronoi {input.h5} {params.margin} --out {output.volumes} --json --timing {output.timing} 2> {log}"
 
 
 rule cna:
@@ -61,5 +61,5 @@ rule cna:
     shell:
         "{params.job} --check {input.sums} --stdout {output.json} --timing {output.timing}"
         " --rusage {output.rusage} --seal {output.sums} --sealed {output.json} --"
-        " {input.granpack} cna {input.h5} --cutoff {params.cutoffs} {params.margin} --json 2> {log}"
+        " {input.granpack} cna {input.h5} --cutoff {params.cutoffs} {params.margin} --json --timing {output.timing} 2> {log}"
 

@@ -30,7 +30,7 @@ rule generate_ls:
         "{params.job} --stdout {output.json} --timing {output.timing} --rusage {output.rusage}"
         " --seal {output.sums} --sealed {output.h5} --sealed {output.json} --"
         " {input.granpack} generate ls --n {wildcards.n} --seed {params.seed} --growth-rate {wildcards.g}"
-        " --out {output.h5} --json 2> {log}"
+        " --out {output.h5} --json --timing {output.timing} 2> {log}"
 
 
 rule generate_ls_arrested:
@@ -59,7 +59,7 @@ rule generate_ls_arrested:
         "{params.job} --stdout {output.json} --timing {output.timing} --rusage {output.rusage}"
         " --seal {output.sums} --sealed {output.h5} --sealed {output.json} --"
         " {input.granpack} generate ls --n {wildcards.n} --seed {params.seed} --growth-rate {wildcards.g}"
-        " --target-fraction {wildcards.phi} --out {output.h5} --json 2> {log}"
+        " --target-fraction {wildcards.phi} --out {output.h5} --json --timing {output.timing} 2> {log}"
 
 
 rule generate_jt:
@@ -88,7 +88,7 @@ rule generate_jt:
         "{params.job} --stdout {output.json} --timing {output.timing} --rusage {output.rusage}"
         " --seal {output.sums} --sealed {output.h5} --sealed {output.json} --"
         " {input.granpack} generate jt --n {wildcards.n} --seed {params.seed} --contraction {wildcards.c}"
-        " --out {output.h5} --json 2> {log}"
+        " --out {output.h5} --json --timing {output.timing} 2> {log}"
 
 
 rule generate_jt_annealed:
@@ -118,7 +118,7 @@ rule generate_jt_annealed:
         "{params.job} --stdout {output.json} --timing {output.timing} --rusage {output.rusage}"
         " --seal {output.sums} --sealed {output.h5} --sealed {output.json} --"
         " {input.granpack} generate jt --n {wildcards.n} --seed {params.seed} --contraction {wildcards.c}"
-        " --initial-fraction {wildcards.phi} --out {output.h5} --json 2> {log}"
+        " --initial-fraction {wildcards.phi} --out {output.h5} --json --timing {output.timing} 2> {log}"
 
 
 rule generate_poisson:
@@ -147,7 +147,7 @@ rule generate_poisson:
         "{params.job} --stdout {output.json} --timing {output.timing} --rusage {output.rusage}"
         " --seal {output.sums} --sealed {output.h5} --sealed {output.json} --"
         " {input.granpack} generate poisson --n {wildcards.n} --seed {params.seed} --out {output.h5} --json"
-        " 2> {log}"
+        " --timing {output.timing} 2> {log}"
 
 
 rule import_experiment:

@@ -113,7 +113,7 @@ rule fcc_voronoi:
         "(rm -f {params.h5}"
         " && {params.job} --check {input.sums} --allow-failure {output.status} --stdout {output.json}"
         " --timing {output.timing} --rusage {output.rusage} --"
-        " {input.granpack} voronoi {input.h5} --out {params.h5} --json"
+        " {input.granpack} voronoi {input.h5} --out {params.h5} --json --timing {output.timing}"
         " && if [ -e {params.h5} ]; then {params.dump} {params.h5} {params.dataset} {output.txt};"
         " else : > {output.txt}; fi"
         " && {params.seal} seal {output.sums} {output.json} {output.status} {output.txt}"
@@ -149,7 +149,7 @@ rule stability_ls:
         "(rm -f {params.h5}"
         " && {params.job} --allow-failure {output.status} --stdout {output.json} --timing {output.timing}"
         " --rusage {output.rusage} -- {input.granpack} generate ls --n {wildcards.n} --seed {params.seed} --growth-rate {wildcards.g}"
-        " --max-pressure {wildcards.p} --out {params.h5} --json"
+        " --max-pressure {wildcards.p} --out {params.h5} --json --timing {output.timing}"
         " && {params.job} --allow-failure {output.info_status} --stdout {output.info}"
         " --seal {output.sums} --sealed {params.h5} --sealed {output.json} --sealed {output.status}"
         " --sealed {output.info} --sealed {output.info_status} --"
@@ -184,7 +184,7 @@ rule stability_jt:
         " && {params.job} --allow-failure {output.status} --stdout {output.json} --timing {output.timing}"
         " --rusage {output.rusage} --seal {output.sums} --sealed {params.h5} --sealed {output.json} --sealed {output.status} --"
         " {input.granpack} generate jt --n {wildcards.n} --seed {params.seed} --contraction {wildcards.c}"
-        " --out {params.h5} --json) 2> {log}"
+        " --out {params.h5} --json --timing {output.timing}) 2> {log}"
 
 
 rule aggregate_stability:

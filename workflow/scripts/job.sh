@@ -4,8 +4,8 @@
 #      corrupted intermediate stops the job with its name, instead of flowing silently into a figure);
 #   2. run the command under GNU time (exact CPU seconds and peak memory of this process tree, for the
 #      speed-against-accuracy chart; snakemake's benchmark: samples CPU only every 30 s);
-#   3. capture its stdout atomically (temporary + rename) and, for granpack's JSON, move the keys that differ
-#      between identical runs (wall_seconds, *_per_second) out into the timing record;
+#   3. capture its stdout atomically (temporary + rename); granpack's keys that differ between identical runs
+#      (wall_seconds, *_per_second) are its own --timing record, outside the checksummed files;
 #   4. on success, write the sidecar of the outputs: sha256sum lines with repository-relative paths.
 # A job killed at any point leaves either complete files or temporaries that snakemake's incomplete
 # marking and the next run discard; a sidecar is written last, so a file without one is never trusted.
@@ -17,6 +17,9 @@
 #
 # usage: job.sh [--check SUMS]... [--stdout FILE [--timing FILE]] [--rusage FILE]
 #               [--seal SUMS --sealed FILE...] [--allow-failure STATUS] -- COMMAND [ARGS...]
+#   --timing FILE           the timing record COMMAND writes itself (granpack ... --json --timing FILE): an
+#                           old one is removed first, a successful COMMAND must leave it, and after an
+#                           allowed failure it is {} if COMMAND wrote none.
 #   --allow-failure STATUS  a failing COMMAND is a result, not an error (where methods fail): its exit
 #                           status and last stderr line go to STATUS (JSON), the job succeeds, and only the
 #                           --sealed files that exist are sealed.
@@ -75,6 +78,8 @@ temp_beside() { refuse_odd "$1"; sums_temp "$1"; }
 for f in "$stdout" "$timing" "$rusage" "$seal" "$allow"; do
   [ -z "$f" ] || [ "${f%/*}" = "$f" ] || [ -d "${f%/*}" ] || mkdir -p -- "${f%/*}"
 done
+# An old timing record is never taken for this run's (snakemake has removed it already, as a rule's output).
+if [ -n "$timing" ]; then refuse_odd "$timing"; [ ! -e "$timing" ] || rm -f -- "$timing"; fi
 tmp_err=
 [ -z "$allow" ] || { temp_beside "$allow"; tmp_err=$tmp; }
 tmp_out=
@@ -133,13 +138,10 @@ if [ -n "$allow" ]; then
   mv -- "$tmp" "$allow"
 fi
 
-if [ -n "$stdout" ]; then
-  if [ -n "$timing" ] && [ $status -eq 0 ]; then
-    /usr/bin/python3 -S "$here/split_json.py" "$tmp_out" "$stdout" "$timing"  # -S: no site-packages scan at start
-  else
-    mv -- "$tmp_out" "$stdout"
-    [ -z "$timing" ] || { temp_beside "$timing"; printf '{}\n' >> "$tmp"; mv -- "$tmp" "$timing"; }
-  fi
+[ -z "$stdout" ] || mv -- "$tmp_out" "$stdout"
+if [ -n "$timing" ] && [ ! -f "$timing" ]; then
+  [ $status -ne 0 ] || { echo "job.sh: the command wrote no timing record $timing" >&2; exit 1; }
+  temp_beside "$timing"; printf '{}\n' >> "$tmp"; mv -- "$tmp" "$timing"
 fi
 [ -z "$rusage" ] || [ -e "$rusage" ] || { echo "job.sh: GNU time wrote no record" >&2; exit 1; }
 if [ -n "$seal" ]; then
