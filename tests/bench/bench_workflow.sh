@@ -1,8 +1,9 @@
 #!/bin/bash
 # The workflow's own cost per job, apart from granpack's: TSV on stdout; run by tests/bench/run.sh (env ROOT).
-#   wrapper    workflow/scripts/job.sh around a command that prints a granpack-like JSON line, with every
-#              option a generate job uses (--stdout --timing --rusage --seal --sealed), against the same
-#              command bare: REPEATS calls each, interleaved
+#   wrapper    workflow/scripts/job.sh around a command that acts as granpack --json --timing does (prints
+#              a JSON line, writes its timing record), with every option a generate job uses (--stdout
+#              --timing --rusage --seal --sealed), against the same command bare: REPEATS calls each,
+#              interleaved
 #   scheduler  snakemake on a DAG of JOBS trivial shell jobs (a line into a file), 2 cores, with the greedy
 #              job selector (the profiles' choice) against the ILP one (snakemake's default with python3-pulp)
 # cpu_s: user + system CPU of the whole process tree per call or per job (snakemake: minus an empty run's
@@ -14,7 +15,11 @@ JOBS=${JOBS:-100}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 cd "$TMP"
-JSON='{"packing_fraction": 0.64664356214908680, "collisions": 13234207, "seed": 1, "wall_seconds": 0.5}'
+# The command: a granpack-like JSON line on stdout, and its timing record in the file it is given.
+cat > cmd.sh <<'SH'
+printf '{"wall_seconds": 0.5}\n' > "$1"
+printf '{"packing_fraction": 0.64664356214908680, "collisions": 13234207, "seed": 1}\n'
+SH
 
 # CPU and wall seconds of a command line run by bash, from GNU time: "cpu wall"
 measure() {
@@ -26,10 +31,10 @@ printf 'case\tvariant\tcalls\tcpu_s\twall_s\tload\n'
 load=$(cut -d' ' -f1 /proc/loadavg)
 for round in 1 2; do  # interleaved halves, so a change of load hits both alike
   echo "job.sh $(measure "for i in \$(seq $((REPEATS / 2))); do '$ROOT/workflow/scripts/job.sh' --stdout o/p.json \
-    --timing t/p.json --rusage r/p.tsv --seal s/p.sha256 --sealed o/p.json -- printf '%s\n' '$JSON'; done")" >> wrapper.txt
-  echo "bare $(measure "mkdir -p o; for i in \$(seq $((REPEATS / 2))); do printf '%s\n' '$JSON' > o/bare.json; done")" >> wrapper.txt
+    --timing t/p.json --rusage r/p.tsv --seal s/p.sha256 --sealed o/p.json -- sh cmd.sh t/p.json; done")" >> wrapper.txt
+  echo "bare $(measure "mkdir -p o t; for i in \$(seq $((REPEATS / 2))); do sh cmd.sh t/bare.json > o/bare.json; done")" >> wrapper.txt
 done
-[ -s o/p.json ] && [ -s s/p.sha256 ] || { echo "bench_workflow: job.sh wrote no output" >&2; exit 1; }
+[ -s o/p.json ] && [ -s s/p.sha256 ] && [ -s t/p.json ] || { echo "bench_workflow: job.sh wrote no output" >&2; exit 1; }
 awk -v calls=$((REPEATS / 2 * 2)) -v load="$load" '{cpu[$1] += $2; wall[$1] += $3}
   END {for (v in cpu) printf "wrapper\t%s\t%d\t%.4f\t%.4f\t%s\n", v, calls, cpu[v] / calls, wall[v] / calls, load}' \
   wrapper.txt | sort -r
