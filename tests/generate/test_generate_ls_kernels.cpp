@@ -1,6 +1,7 @@
 // generate/ls kernels: the contact-time root and the collision law, each against its defining property.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "generate/ls/collision_law.hpp"
 #include "generate/ls/engine_impl.hpp"
@@ -175,4 +176,60 @@ TEST_CASE("test_generate_ls_kernels the branch-free screen rejects only pairs th
   // Both branches are exercised: the screen rejects many pairs, and many it keeps do collide sooner.
   CHECK(screened > 50000);
   CHECK(kept_and_sooner > 10000);
+}
+
+TEST_CASE("test_generate_ls_kernels the two-lane screen keeps exactly the scalar screen's candidates",
+          "[generate][ls]") {
+  // Random neighbour lists around a particle, with the edge cases of each test: differences of exactly
+  // +-1/2 (the nearest image's ties), partners' events at infinity, resting partners, near-contact pairs.
+  Rng rng(13);
+  std::vector<Body> body(64);
+  std::vector<std::uint32_t> list(64), a(64), b(64);
+  const double sigma = 0.08, rate = 0.004, t0 = 0.25;
+  long survivors = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Body bi{};
+    for (int k = 0; k < 3; ++k) {
+      bi.x[k] = rng.uniform();
+      bi.v[k] = rng.normal();
+    }
+    bi.t = t0;
+    double xi[3];
+    bi.position_at(t0, xi);
+    const std::uint32_t count = std::uint32_t(rng.uniform() * 40);  // odd and even lengths, and 0
+    for (std::uint32_t s = 0; s < count; ++s) {
+      Body& bj = body[s];
+      const int kind = int(rng.uniform() * 5);
+      double n[3], len = 0;  // a random direction: near-contact partners sit just outside sigma along it
+      for (double& e : n) {
+        e = rng.normal();
+        len += e * e;
+      }
+      const double gap = sigma * (1.0 + 1e-9 * rng.uniform()) / std::sqrt(len);
+      for (int k = 0; k < 3; ++k) {
+        const double near = xi[k] + gap * n[k];
+        bj.x[k] = kind == 0 ? rng.uniform() : (kind == 1 ? xi[k] + 0.5 : near - std::floor(near));
+        bj.v[k] = kind == 2 ? 0.0 : rng.normal();
+      }
+      bj.t = t0 - 1e-3 * rng.uniform();
+      bj.event_time = kind == 3 ? kNever : t0 + 1e-3 * rng.uniform();
+      if (kind == 4) {  // the partner's event right at the screen's bound c = -2 b (event - t0)
+        double xj[3], r[3], b = -sigma * rate, c = -sigma * sigma;
+        bj.position_at(t0, xj);
+        for (int k = 0; k < 3; ++k) {
+          r[k] = nearest_image(xi[k] - xj[k]);
+          b += r[k] * (bi.v[k] - bj.v[k]);
+          c += r[k] * r[k];
+        }
+        if (b < 0 && c > 0) bj.event_time = t0 + c / (-2.0 * b) * (1.0 + 1e-12 * (rng.uniform() - 0.5));
+      }
+      list[s] = s;
+    }
+    const std::uint32_t na = screen_list(body.data(), list.data(), count, xi, bi, sigma, rate, t0, a.data());
+    const std::uint32_t nb = screen_list_scalar(body.data(), list.data(), 0, count, xi, bi, sigma, rate, t0, b.data(), 0);
+    REQUIRE(na == nb);
+    for (std::uint32_t k = 0; k < na; ++k) REQUIRE(a[k] == b[k]);
+    survivors += na;
+  }
+  CHECK(survivors > 10000);  // the screen keeps some: the comparison is not between two empty lists
 }
