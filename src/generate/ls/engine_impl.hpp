@@ -79,12 +79,12 @@ struct TwoLanes {
 };
 
 // Loads two bodies into lanes (0: p, 1: q), positions brought to t0 as Body::position_at does. Body is one
-// aligned line: x0 x1 | x2 t | v0 v1 | v2 event_time.
+// aligned line: x0 x1 | x2 t | v0 v1 | v2 event_time (loaded unaligned all the same: no cost when aligned).
 [[gnu::always_inline]] inline TwoLanes load_two(const Body& p, const Body& q, __m128d now) {
-  const __m128d p01 = _mm_load_pd(&p.x[0]), q01 = _mm_load_pd(&q.x[0]);
-  const __m128d p2t = _mm_load_pd(&p.x[2]), q2t = _mm_load_pd(&q.x[2]);
-  const __m128d pv01 = _mm_load_pd(&p.v[0]), qv01 = _mm_load_pd(&q.v[0]);
-  const __m128d pv2e = _mm_load_pd(&p.v[2]), qv2e = _mm_load_pd(&q.v[2]);
+  const __m128d p01 = _mm_loadu_pd(&p.x[0]), q01 = _mm_loadu_pd(&q.x[0]);
+  const __m128d p2t = _mm_loadu_pd(&p.x[2]), q2t = _mm_loadu_pd(&q.x[2]);
+  const __m128d pv01 = _mm_loadu_pd(&p.v[0]), qv01 = _mm_loadu_pd(&q.v[0]);
+  const __m128d pv2e = _mm_loadu_pd(&p.v[2]), qv2e = _mm_loadu_pd(&q.v[2]);
   const __m128d dt = _mm_sub_pd(now, _mm_unpackhi_pd(p2t, q2t));
   TwoLanes l;
   l.v0 = _mm_unpacklo_pd(pv01, qv01);
