@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "generate/ls/collision_law.hpp"
+#include "generate/ls/candidate_screen.hpp"
 #include "generate/ls/engine_impl.hpp"
 #include "generate/ls/pair_prediction.hpp"
 #include "util/rng.hpp"

@@ -2,8 +2,9 @@
 // the periodic unit cube, mass 1, flying freely between collisions, with the event structure of the Skoge et
 // al. 2006 code, whose event counts define the protocol's cycle. Its parts live apart: the candidates of a
 // prediction come from the 27 cells (geometry/cell_list.hpp) or, near jamming, from the bounding-sphere lists
-// (neighbour_lists.hpp); pair_prediction.hpp times a contact, collision_law.hpp resolves it, the periodic
-// boundary is geometry/periodic_image.hpp, and the calendar (event_calendar.hpp) orders the events.
+// (neighbour_lists.hpp); candidate_screen.hpp drops those that cannot come first; pair_prediction.hpp times a
+// contact, collision_law.hpp resolves it, the periodic boundary is geometry/periodic_image.hpp, and the
+// calendar (event_calendar.hpp) orders the events.
 //  - One pending event per particle: a collision with a partner (mutual: the partner holds the same event), a
 //    transfer (crossing a cell face), a check (re-predict) or, with lists, an exit (rebuild the list).
 //  - A candidate j is accepted only if the contact comes before j's own event; then j's event is replaced
