@@ -11,6 +11,7 @@
 #endif
 
 #include "generate/ls/engine.hpp"
+#include "generate/ls/pair_prediction.hpp"
 #include "geometry/periodic_image.hpp"
 
 namespace granpack::ls {
@@ -22,13 +23,18 @@ namespace granpack::ls {
 // the arithmetic. The survivors get the exact test in their original order: the same result to the bit.
 [[gnu::always_inline]] inline bool screened_out(const double r[3], const Body& bi, const Body& bj, double sigma,
                                                 double rate, double t0) {
-  const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
-  const double b = r[0] * vx + r[1] * vy + r[2] * vz - sigma * rate;
-  const double a = vx * vx + vy * vy + vz * vz - rate * rate;
-  const double c = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sigma * sigma;
-  const bool opening = (b >= 0.0) & (a >= 0.0);
-  const bool late = (a > 0.0) & (c > 0.0) & (b < 0.0) & (c >= -2.0 * b * (bj.event_time - t0));
-  return opening | late;
+  const double v[3] = {bi.v[0] - bj.v[0], bi.v[1] - bj.v[1], bi.v[2] - bj.v[2]};
+  const ContactCoefficients k = contact_coefficients(r, v, sigma, rate);
+  return ((k.b >= 0.0) & (k.a >= 0.0)) | cannot_beat(k.a, k.b, k.c, bj.event_time - t0);
+}
+
+// x_i minus the nearest image of j's position now: the listed predictions' relative position.
+[[gnu::always_inline]] inline void nearest_relative(const double xi[3], const Body& bj, double t0, double r[3]) {
+  double xj[3];
+  bj.position_at(t0, xj);
+  r[0] = nearest_image_branchless(xi[0] - xj[0]);
+  r[1] = nearest_image_branchless(xi[1] - xj[1]);
+  r[2] = nearest_image_branchless(xi[2] - xj[2]);
 }
 
 // predict_listed's screen over a whole neighbour list: writes the candidates that survive screened_out (with
@@ -38,10 +44,8 @@ inline std::uint32_t screen_list_scalar(const Body* body, const std::uint32_t* l
                                         double rate, double t0, std::uint32_t* kept, std::uint32_t n_kept) {
   for (std::uint32_t s = begin; s < count; ++s) {
     const Body& bj = body[list[s]];
-    double xj[3];
-    bj.position_at(t0, xj);
-    const double r[3] = {nearest_image_branchless(xi[0] - xj[0]), nearest_image_branchless(xi[1] - xj[1]),
-                         nearest_image_branchless(xi[2] - xj[2])};
+    double r[3];
+    nearest_relative(xi, bj, t0, r);
     kept[n_kept] = list[s];
     n_kept += !screened_out(r, bi, bj, sigma, rate, t0);
   }
@@ -75,7 +79,8 @@ struct TwoLanes {
   return l;
 }
 
-// screened_out in two lanes, from r (x_i minus the image of x_j): bit k of the result set if lane k is out.
+// screened_out in two lanes (contact_coefficients and cannot_beat written out per lane, in their order), from
+// r (x_i minus the image of x_j): bit k of the result set if lane k is out.
 struct ScreenConstants {
   ScreenConstants(const Body& bi, double sigma, double rate, double t0)
       : now(_mm_set1_pd(t0)), sr(_mm_set1_pd(sigma * rate)), rr(_mm_set1_pd(rate * rate)),

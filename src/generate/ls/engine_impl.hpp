@@ -13,25 +13,17 @@
 
 namespace granpack::ls {
 
-// True when the contact time of a closing pair (b < 0, a > 0, c > 0) is certainly not below `limit`, without
-// the square root: the root c / (sqrt(b^2 - ac) - b) exceeds c / (2|b|) when ac > 0. Most candidates of a
-// prediction are rejected here (their contact is later than the best so far or than their own next event).
-inline bool cannot_beat(double a, double b, double c, double limit) {
-  return a > 0.0 && c > 0.0 && b < 0.0 && c >= -2.0 * b * limit;
-}
-
 // The test every prediction runs per candidate: the contact time of i with j (r: x_i minus the image of x_j,
 // both now at t0) if it comes before both `best` and j's own pending event, else kNever.
 // Forced inline: it is the body of the two hottest loops, and GCC left it out of line.
 [[gnu::always_inline]] inline double sooner_contact(const double r[3], const Body& bi, const Body& bj, double sigma,
                                                     double rate, double t0, double best) {
-  const double vx = bi.v[0] - bj.v[0], vy = bi.v[1] - bj.v[1], vz = bi.v[2] - bj.v[2];
-  const double b = r[0] * vx + r[1] * vy + r[2] * vz - sigma * rate;
-  const double a = vx * vx + vy * vy + vz * vz - rate * rate;
-  if (b >= 0.0 && a >= 0.0) return kNever;  // opening for ever
-  const double c = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - sigma * sigma;
-  if (cannot_beat(a, b, c, std::min(best, bj.event_time) - t0)) return kNever;
-  const double t = t0 + first_contact_time(a, b, c);
+  const double v[3] = {bi.v[0] - bj.v[0], bi.v[1] - bj.v[1], bi.v[2] - bj.v[2]};
+  const ContactCoefficients k = contact_coefficients(r, v, sigma, rate);
+  if (k.b >= 0.0 && k.a >= 0.0) return kNever;  // opening for ever
+  // Most candidates that pass the screen end here: their contact is later than the best so far.
+  if (cannot_beat(k.a, k.b, k.c, std::min(best, bj.event_time) - t0)) return kNever;
+  const double t = t0 + first_contact_time(k.a, k.b, k.c);
   return t < best && t < bj.event_time ? t : kNever;
 }
 
@@ -272,13 +264,6 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   const std::uint32_t count = lists_.count(i);
   // The neighbours' lines are the latency of this loop: ask for all of them at once.
   for (std::uint32_t s = 0; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
-  const auto relative = [&](std::uint32_t j, double r[3]) {
-    double xj[3];
-    body_[j].position_at(t0, xj);
-    r[0] = nearest_image_branchless(xi[0] - xj[0]);
-    r[1] = nearest_image_branchless(xi[1] - xj[1]);
-    r[2] = nearest_image_branchless(xi[2] - xj[2]);
-  };
   if (survivors_.size() < count) survivors_.resize(count);
   std::uint32_t* kept = survivors_.data();
   const std::uint32_t n_kept = screen_list(body_.data(), list, count, xi, bi, sigma, rate, t0, kept);
@@ -286,7 +271,7 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
     const std::uint32_t j = kept[q];
     const Body& bj = body_[j];
     double r[3];
-    relative(j, r);
+    nearest_relative(xi, bj, t0, r);
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;

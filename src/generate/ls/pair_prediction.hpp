@@ -36,12 +36,28 @@ inline double first_contact_time(double a, double b, double c) {
   return kNever;
 }
 
-// The same from the raw relative state (x, v as 3-vectors of doubles).
+// a, b, c from the raw relative state (x, v as 3-vectors of doubles).
+struct ContactCoefficients {
+  double a, b, c;
+};
+inline ContactCoefficients contact_coefficients(const double x[3], const double v[3], double sigma,
+                                                double sigma_rate) {
+  return {v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - sigma_rate * sigma_rate,
+          x[0] * v[0] + x[1] * v[1] + x[2] * v[2] - sigma * sigma_rate,
+          x[0] * x[0] + x[1] * x[1] + x[2] * x[2] - sigma * sigma};
+}
+
+// The contact time from the raw relative state.
 inline double contact_time(const double x[3], const double v[3], double sigma, double sigma_rate) {
-  const double a = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - sigma_rate * sigma_rate;
-  const double b = x[0] * v[0] + x[1] * v[1] + x[2] * v[2] - sigma * sigma_rate;
-  const double c = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] - sigma * sigma;
-  return first_contact_time(a, b, c);
+  const ContactCoefficients k = contact_coefficients(x, v, sigma, sigma_rate);
+  return first_contact_time(k.a, k.b, k.c);
+}
+
+// True when the contact time of a closing pair (b < 0, a > 0, c > 0) is certainly not below `limit`, without
+// the square root: the root c / (sqrt(b^2 - ac) - b) exceeds c / (2|b|) when ac > 0. It only strengthens as
+// `limit` falls. Written with & so that it compiles without branches (candidate_screen.hpp relies on it).
+inline bool cannot_beat(double a, double b, double c, double limit) {
+  return (a > 0.0) & (c > 0.0) & (b < 0.0) & (c >= -2.0 * b * limit);
 }
 
 }  // namespace granpack::ls
