@@ -179,57 +179,126 @@ TEST_CASE("test_generate_ls_kernels the branch-free screen rejects only pairs th
   CHECK(kept_and_sooner > 10000);
 }
 
-TEST_CASE("test_generate_ls_kernels the two-lane screen keeps exactly the scalar screen's candidates",
+namespace {
+
+// A random prediction's neighbourhood for the screen comparisons: particle bi, and `count` partners with the
+// edge cases of each test: differences of exactly +-1/2 (the nearest image's ties), partners' events at
+// infinity, resting partners, near-contact pairs, partners' events right at the screen's bound.
+struct ScreenScene {
+  Body bi{};
+  double xi[3];
+  std::vector<Body> body = std::vector<Body>(64);
+  std::uint32_t count = 0;
+};
+
+ScreenScene random_screen_scene(Rng& rng, double sigma, double rate, double t0) {
+  ScreenScene sc;
+  Body& bi = sc.bi;
+  for (int k = 0; k < 3; ++k) {
+    bi.x[k] = rng.uniform();
+    bi.v[k] = rng.normal();
+  }
+  bi.t = t0;
+  bi.position_at(t0, sc.xi);
+  const double* xi = sc.xi;
+  sc.count = std::uint32_t(rng.uniform() * 40);  // lengths of every residue mod 4, and 0
+  for (std::uint32_t s = 0; s < sc.count; ++s) {
+    Body& bj = sc.body[s];
+    const int kind = int(rng.uniform() * 5);
+    double n[3], len = 0;  // a random direction: near-contact partners sit just outside sigma along it
+    for (double& e : n) {
+      e = rng.normal();
+      len += e * e;
+    }
+    const double gap = sigma * (1.0 + 1e-9 * rng.uniform()) / std::sqrt(len);
+    for (int k = 0; k < 3; ++k) {
+      const double near = xi[k] + gap * n[k];
+      bj.x[k] = kind == 0 ? rng.uniform() : (kind == 1 ? xi[k] + 0.5 : near - std::floor(near));
+      bj.v[k] = kind == 2 ? 0.0 : rng.normal();
+    }
+    bj.t = t0 - 1e-3 * rng.uniform();
+    bj.event_time = kind == 3 ? kNever : t0 + 1e-3 * rng.uniform();
+    if (kind == 4) {  // the partner's event right at the screen's bound c = -2 b (event - t0)
+      double xj[3], r[3], b = -sigma * rate, c = -sigma * sigma;
+      bj.position_at(t0, xj);
+      for (int k = 0; k < 3; ++k) {
+        r[k] = nearest_image(xi[k] - xj[k]);
+        b += r[k] * (bi.v[k] - bj.v[k]);
+        c += r[k] * r[k];
+      }
+      if (b < 0 && c > 0) bj.event_time = t0 + c / (-2.0 * b) * (1.0 + 1e-12 * (rng.uniform() - 0.5));
+    }
+  }
+  return sc;
+}
+
+}  // namespace
+
+TEST_CASE("test_generate_ls_kernels the four-lane cell screen keeps exactly the scalar screen's candidates",
           "[generate][ls]") {
-  // Random neighbour lists around a particle, with the edge cases of each test: differences of exactly
-  // +-1/2 (the nearest image's ties), partners' events at infinity, resting partners, near-contact pairs.
-  Rng rng(13);
-  std::vector<Body> body(64);
-  std::vector<std::uint32_t> list(64), a(64), b(64);
+  // The cell screen sees each partner through a given image; random images, and for the near-contact
+  // partners the image that brings them next to i (so that both outcomes of the screen are common).
+  if (!four_lane_screen_available()) {
+    WARN("this processor has no AVX: the four-lane screens are not run here (the engine uses two lanes)");
+    return;
+  }
+  Rng rng(17);
+  std::vector<CellCandidate> cand(64);
+  std::vector<std::uint32_t> a(64 + 3), b(64), c(64);
   const double sigma = 0.08, rate = 0.004, t0 = 0.25;
   long survivors = 0;
   for (int trial = 0; trial < 20000; ++trial) {
-    Body bi{};
-    for (int k = 0; k < 3; ++k) {
-      bi.x[k] = rng.uniform();
-      bi.v[k] = rng.normal();
+    const ScreenScene sc = random_screen_scene(rng, sigma, rate, t0);
+    for (std::uint32_t s = 0; s < sc.count; ++s) {
+      double xj[3];
+      sc.body[s].position_at(t0, xj);
+      int m[3];
+      for (int k = 0; k < 3; ++k) m[k] = image_shift(sc.xi[k] - xj[k]);
+      const std::uint8_t near = image_code(m[0], m[1], m[2]);
+      cand[s] = {s, rng.uniform() < 0.5 ? near : std::uint8_t(rng.uniform() * 27)};
     }
-    bi.t = t0;
-    double xi[3];
-    bi.position_at(t0, xi);
-    const std::uint32_t count = std::uint32_t(rng.uniform() * 40);  // odd and even lengths, and 0
-    for (std::uint32_t s = 0; s < count; ++s) {
-      Body& bj = body[s];
-      const int kind = int(rng.uniform() * 5);
-      double n[3], len = 0;  // a random direction: near-contact partners sit just outside sigma along it
-      for (double& e : n) {
-        e = rng.normal();
-        len += e * e;
-      }
-      const double gap = sigma * (1.0 + 1e-9 * rng.uniform()) / std::sqrt(len);
-      for (int k = 0; k < 3; ++k) {
-        const double near = xi[k] + gap * n[k];
-        bj.x[k] = kind == 0 ? rng.uniform() : (kind == 1 ? xi[k] + 0.5 : near - std::floor(near));
-        bj.v[k] = kind == 2 ? 0.0 : rng.normal();
-      }
-      bj.t = t0 - 1e-3 * rng.uniform();
-      bj.event_time = kind == 3 ? kNever : t0 + 1e-3 * rng.uniform();
-      if (kind == 4) {  // the partner's event right at the screen's bound c = -2 b (event - t0)
-        double xj[3], r[3], b = -sigma * rate, c = -sigma * sigma;
-        bj.position_at(t0, xj);
-        for (int k = 0; k < 3; ++k) {
-          r[k] = nearest_image(xi[k] - xj[k]);
-          b += r[k] * (bi.v[k] - bj.v[k]);
-          c += r[k] * r[k];
-        }
-        if (b < 0 && c > 0) bj.event_time = t0 + c / (-2.0 * b) * (1.0 + 1e-12 * (rng.uniform() - 0.5));
-      }
-      list[s] = s;
+    const std::uint32_t na = screen_cells(sc.body.data(), cand.data(), sc.count, sc.xi, sc.bi, sigma, rate, t0,
+                                          a.data(), true);
+    const std::uint32_t nb = screen_cells_scalar(sc.body.data(), cand.data(), 0, sc.count, sc.xi, sc.bi, sigma, rate,
+                                                 t0, b.data(), 0);
+    const std::uint32_t nc = screen_cells(sc.body.data(), cand.data(), sc.count, sc.xi, sc.bi, sigma, rate, t0,
+                                          c.data(), false);
+    REQUIRE(na == nb);
+    REQUIRE(nc == nb);
+    for (std::uint32_t k = 0; k < na; ++k) {
+      REQUIRE(a[k] == b[k]);
+      REQUIRE(c[k] == b[k]);
     }
-    const std::uint32_t na = screen_list(body.data(), list.data(), count, xi, bi, sigma, rate, t0, a.data());
-    const std::uint32_t nb = screen_list_scalar(body.data(), list.data(), 0, count, xi, bi, sigma, rate, t0, b.data(), 0);
+    survivors += na;
+  }
+  CHECK(survivors > 10000);
+}
+
+TEST_CASE("test_generate_ls_kernels the two- and four-lane list screens keep exactly the scalar screen's candidates",
+          "[generate][ls]") {
+  Rng rng(13);
+  std::vector<std::uint32_t> list(64), a(64 + 3), b(64), c(64 + 3);
+  const double sigma = 0.08, rate = 0.004, t0 = 0.25;
+  const bool four = four_lane_screen_available();
+  if (!four) WARN("this processor has no AVX: only the two-lane list screen is compared");
+  long survivors = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    // A random permutation as the list, so that the list order (not the storage order) is what is kept.
+    const ScreenScene sc = random_screen_scene(rng, sigma, rate, t0);
+    for (std::uint32_t s = 0; s < sc.count; ++s) list[s] = s;
+    for (std::uint32_t s = sc.count; s > 1; --s) std::swap(list[s - 1], list[std::uint32_t(rng.uniform() * s)]);
+    const std::uint32_t na = screen_list(sc.body.data(), list.data(), sc.count, sc.xi, sc.bi, sigma, rate, t0,
+                                         a.data(), false);
+    const std::uint32_t nb = screen_list_scalar(sc.body.data(), list.data(), 0, sc.count, sc.xi, sc.bi, sigma, rate,
+                                                t0, b.data(), 0);
     REQUIRE(na == nb);
     for (std::uint32_t k = 0; k < na; ++k) REQUIRE(a[k] == b[k]);
+    if (four) {
+      const std::uint32_t nc = screen_list(sc.body.data(), list.data(), sc.count, sc.xi, sc.bi, sigma, rate, t0,
+                                           c.data(), true);
+      REQUIRE(nc == nb);
+      for (std::uint32_t k = 0; k < nc; ++k) REQUIRE(c[k] == b[k]);
+    }
     survivors += na;
   }
   CHECK(survivors > 10000);  // the screen keeps some: the comparison is not between two empty lists

@@ -48,6 +48,12 @@ struct alignas(64) Body {
   }
 };
 
+// A candidate of a prediction from the 27 cells: particle j, seen through periodic image `image` (0..26).
+struct CellCandidate {
+  std::uint32_t j;
+  std::uint8_t image;
+};
+
 enum class EventKind : std::uint8_t { kNone, kCollision, kTransfer, kCheck, kExit };
 
 struct PendingEvent {
@@ -160,13 +166,10 @@ class Engine {
   Calendar calendar_;
   bool use_lists_ = false;
   // predict_cells' gathered candidates (27 cells' worth; grows with the cell capacity).
-  struct Candidate {
-    std::uint32_t j;
-    std::uint8_t image;
-  };
-  std::vector<Candidate> candidates_;
+  std::vector<CellCandidate> candidates_;
   // The candidates of a prediction that survive the branch-free screen (indices into the candidates or list).
   std::vector<std::uint32_t> survivors_;
+  bool four_lanes_;  // the screens run in four lanes (candidate_screen.hpp: where the processor has AVX)
   NeighbourLists lists_;
   double now_ = 0, r0_ = 0, growth_rate_ = 0;
   EngineCounters counters_;

@@ -31,7 +31,8 @@ template <class Calendar>
 Engine<Calendar>::Engine(const std::vector<Vec3>& positions, const std::vector<Vec3>& velocities, double radius,
                          double growth_rate, int cells_per_side)
     : body_(positions.size()), state_(positions.size()), slot_(positions.size()),
-      cells_(cells_per_side, positions.size()), r0_(radius), growth_rate_(growth_rate) {
+      cells_(cells_per_side, positions.size()), four_lanes_(four_lane_screen_available()), r0_(radius),
+      growth_rate_(growth_rate) {
   if (positions.size() != velocities.size() || positions.size() < 2 || positions.size() >= (1u << 31))
     throw std::logic_error("Engine: need matching positions and velocities, 2 <= n < 2^31");
   for (std::size_t i = 0; i < positions.size(); ++i) {
@@ -141,7 +142,7 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
     cells_.prefetch(c);
   });
   if (candidates_.size() < 27 * std::size_t(cells_.capacity())) candidates_.resize(27 * std::size_t(cells_.capacity()));
-  Candidate* cand = candidates_.data();
+  CellCandidate* cand = candidates_.data();
   std::uint32_t m = 0;
   for (int q = 0; q < 27; ++q) {
     const std::uint32_t* members = cells_.members(cell[q]);
@@ -155,45 +156,9 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   }
   const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
   const double rate = 2.0 * growth_rate_;
-  const auto relative = [&](std::uint32_t s, double r[3]) {
-    double off[3];
-    image_offset(cand[s].image, off);
-    double xj[3];
-    body_[cand[s].j].position_at(t0, xj);
-    r[0] = xi[0] - (xj[0] + off[0]);  // written out: GCC -O2 keeps a 3-trip loop rolled
-    r[1] = xi[1] - (xj[1] + off[1]);
-    r[2] = xi[2] - (xj[2] + off[2]);
-  };
-  if (survivors_.size() < m) survivors_.resize(m);
+  if (survivors_.size() < m + 3) survivors_.resize(m + 3);
   std::uint32_t* kept = survivors_.data();
-  std::uint32_t n_kept = 0, s = 0;
-#ifdef __SSE2__
-  {  // two candidates at a time (screened_out_two): the same survivors as the scalar loop below
-    const ScreenConstants k(bi, sigma, rate, t0);
-    const __m128d xi0 = _mm_set1_pd(xi[0]), xi1 = _mm_set1_pd(xi[1]), xi2 = _mm_set1_pd(xi[2]);
-    for (; s + 2 <= m; s += 2) {
-      const TwoLanes l = load_two(body_[cand[s].j], body_[cand[s + 1].j], k.now);
-      double p[3], q[3];
-      image_offset(cand[s].image, p);
-      image_offset(cand[s + 1].image, q);
-      // r = xi - (xj + offset), as relative() has it
-      const __m128d r0 = _mm_sub_pd(xi0, _mm_add_pd(l.x0, _mm_set_pd(q[0], p[0])));
-      const __m128d r1 = _mm_sub_pd(xi1, _mm_add_pd(l.x1, _mm_set_pd(q[1], p[1])));
-      const __m128d r2 = _mm_sub_pd(xi2, _mm_add_pd(l.x2, _mm_set_pd(q[2], p[2])));
-      const int out = screened_out_two(r0, r1, r2, l, k);
-      kept[n_kept] = s;
-      n_kept += !(out & 1);
-      kept[n_kept] = s + 1;
-      n_kept += !(out & 2);
-    }
-  }
-#endif
-  for (; s < m; ++s) {
-    double r[3];
-    relative(s, r);
-    kept[n_kept] = s;
-    n_kept += !screened_out(r, bi, body_[cand[s].j], sigma, rate, t0);
-  }
+  const std::uint32_t n_kept = screen_cells(body_.data(), cand, m, xi, bi, sigma, rate, t0, kept, four_lanes_);
   double best = kNever;
   std::uint32_t partner = 0;
   std::uint8_t image = 0;
@@ -203,7 +168,7 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
     const std::uint32_t j = cand[s].j;
     const Body& bj = body_[j];
     double r[3];
-    relative(s, r);
+    image_relative(xi, bj, cand[s].image, t0, r);
     const double t = sooner_contact(r, bi, bj, sigma, rate, t0, best);
     if (t < kNever) {
       best = t;
@@ -264,9 +229,9 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   const std::uint32_t count = lists_.count(i);
   // The neighbours' lines are the latency of this loop: ask for all of them at once.
   for (std::uint32_t s = 0; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
-  if (survivors_.size() < count) survivors_.resize(count);
+  if (survivors_.size() < count + 3) survivors_.resize(count + 3);
   std::uint32_t* kept = survivors_.data();
-  const std::uint32_t n_kept = screen_list(body_.data(), list, count, xi, bi, sigma, rate, t0, kept);
+  const std::uint32_t n_kept = screen_list(body_.data(), list, count, xi, bi, sigma, rate, t0, kept, four_lanes_);
   for (std::uint32_t q = 0; q < n_kept; ++q) {
     const std::uint32_t j = kept[q];
     const Body& bj = body_[j];
