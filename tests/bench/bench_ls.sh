@@ -7,7 +7,8 @@
 #    event order, so only the time differs);
 #  - target: CPU time to jam N = 1e4 at G = 0.0232 (reaching phi 0.629 +- 0.004), and the same jam by the
 #    reference code in the same run when REFERENCE_LS names its binary (row "reference"; the target row then
-#    carries speedup = reference CPU s / ours); without it both say not_measured (never a remembered figure);
+#    carries speedup = reference CPU s / ours); the two alternate LS_TARGET_REPEATS times (default 3), each
+#    keeping its least time; without REFERENCE_LS both say not_measured (never a remembered figure);
 #  - calibration: the machine-speed loop and the memory latency (bench_util_calibrate), so that runs on other
 #    (or loaded) machines can be compared; rates at N = 1e5 follow the latency more than the loop.
 # Env: BENCH_BIN (build/bench), ROOT. LS_BENCH_QUICK=1 skips the N = 1e5 runs. REFERENCE_LS: the 3D
@@ -53,9 +54,11 @@ row calendar 10000 0.0232 --heap
 row calendar 10000 0.0232 --tournament
 row calendar 10000 0.0232
 
-# The target row, from a fresh run of the reference case, and the reference code on the same jam.
+# The target row, from fresh runs of the reference case, and the reference code on the same jam: the two
+# alternate LS_TARGET_REPEATS times (default 3) and each keeps its least CPU time, so that a drift of the
+# shared machine's speed (up to 1.4x within minutes here) hits both alike instead of making the ratio.
+repeats=${LS_TARGET_REPEATS:-3}
 load=$(cut -d' ' -f1 /proc/loadavg)
-IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$("$RUN" "$TARGET_N" "$TARGET_G" 1)"
 ref_cpu=not_measured ref_phi="" ref_events="" ref_rate="" ref_load=""
 if [ -n "${REFERENCE_LS:-}" ]; then
   [ -x "$REFERENCE_LS" ] || { echo "granpack bench: REFERENCE_LS='$REFERENCE_LS' is not an executable" >&2; exit 1; }
@@ -64,10 +67,21 @@ if [ -n "${REFERENCE_LS:-}" ]; then
     "double temp = 0.2;" "double growthrate = $TARGET_G;" "double maxpressure = 1e12;" "char* readfile = new" \
     "char* writefile = write.dat" "char* datafile = stats.dat" > "$ref_dir/input"
   ref_load=$(cut -d' ' -f1 /proc/loadavg)
-  (cd "$ref_dir" && /usr/bin/time -f '%U %S' -o time.txt "$REFERENCE_LS" input > stdout.txt)
-  ref_cpu=$(awk '{printf "%.2f", $1 + $2}' "$ref_dir/time.txt")
-  read -r ref_phi _ _ ref_events < <(tail -n 1 "$ref_dir/stats.dat") || true
-  [ -n "$ref_events" ] || { echo "granpack bench: the reference wrote no stats.dat line" >&2; exit 1; }
+fi
+best=""
+for ((k = 1; k <= repeats; k++)); do
+  IFS=$'\t' read -r rn rg rseed reason phi coll events transfers cpu cps eps rss rebuilds <<< "$("$RUN" "$TARGET_N" "$TARGET_G" 1)"
+  if [ -z "$best" ] || awk -v a="$cpu" -v b="${best%% *}" 'BEGIN {exit !(a < b)}'; then best="$cpu $cps"; fi
+  if [ -n "${REFERENCE_LS:-}" ]; then
+    (cd "$ref_dir" && rm -f stats.dat write.dat && /usr/bin/time -f '%U %S' -o time.txt "$REFERENCE_LS" input > stdout.txt)
+    t=$(awk '{printf "%.2f", $1 + $2}' "$ref_dir/time.txt")
+    if [ "$ref_cpu" = not_measured ] || awk -v a="$t" -v b="$ref_cpu" 'BEGIN {exit !(a < b)}'; then ref_cpu=$t; fi
+    read -r ref_phi _ _ ref_events < <(tail -n 1 "$ref_dir/stats.dat") || true
+    [ -n "$ref_events" ] || { echo "granpack bench: the reference wrote no stats.dat line" >&2; exit 1; }
+  fi
+done
+read -r cpu cps <<< "$best"  # the same jam every time (same seed): only the times differ
+if [ -n "${REFERENCE_LS:-}" ]; then
   ref_rate=$(awk -v e="$ref_events" -v s="$ref_cpu" 'BEGIN {printf "%.4g", e / s}')
   rm -rf "$ref_dir"
 fi

@@ -32,7 +32,7 @@ fi
 head -1 "$OUT/sections.tsv" 2>/dev/null | grep -q settings ||
   printf 'section\tcommit\tdate\tload_start\tload_end\tsettings\n' > "$OUT/sections.tsv"
 # (no override set: grep finds nothing, which is not a failure)
-settings=$(env | { grep -E '^(SIZES|KINDS|REPEATS|JOBS|BASELINE_REPEATS|RATES|TARGET_C|TARGET_SEEDS|LS_BENCH_QUICK|VORONOI_BENCH_[A-Z_]+)=' || true; } |
+settings=$(env | { grep -E '^(SIZES|KINDS|REPEATS|JOBS|BASELINE_REPEATS|RATES|TARGET_C|TARGET_SEEDS|LS_BENCH_QUICK|LS_TARGET_REPEATS|VORONOI_BENCH_[A-Z_]+)=' || true; } |
   sort | tr '\n' ' ' | sed 's/ $//')
 [ -n "${REFERENCE_LS:-}" ] && settings="$settings REFERENCE_LS set"
 for s in "${sections[@]}"; do
