@@ -4,6 +4,12 @@
 //   bench_analyze_voronoi engine IN.h5 [WIDTH...]     tessellate in-process for each ghost width factor,
 //                                                      TSV: width cpu_seconds cells_per_second and the
 //                                                      engine's counts (ghosts, fix-ups, exact circumcentres)
+//   bench_analyze_voronoi triangulation IN.h5         CGAL's plain Delaunay triangulation of the points alone
+//                                                      (default bases, Epick, range insertion; no ghosts, no
+//                                                      volumes): CPU seconds. The engine builds this and more,
+//                                                      so its time bounds what any engine on CGAL can reach.
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <sys/resource.h>
 
 #include <cmath>
@@ -79,7 +85,20 @@ int main(int argc, char** argv) try {
     }
     return 0;
   }
-  std::fprintf(stderr, "usage: bench_analyze_voronoi points CASE N SEED OUT.h5 | engine IN.h5 [WIDTH...]\n");
+  if (mode == "triangulation" && argc == 3) {
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    const Packing p = read_packing(argv[2]);
+    std::vector<K::Point_3> points;
+    points.reserve(p.size());
+    for (const Vec3& x : p.positions) points.emplace_back(x[0], x[1], x[2]);
+    const double t0 = cpu_seconds();
+    const CGAL::Delaunay_triangulation_3<K> dt(points.begin(), points.end());
+    const double t = cpu_seconds() - t0;
+    std::printf("n\tcpu_seconds\ttetrahedra\n%zu\t%.4f\t%zu\n", p.size(), t, dt.number_of_finite_cells());
+    return 0;
+  }
+  std::fprintf(stderr, "usage: bench_analyze_voronoi points CASE N SEED OUT.h5 | engine IN.h5 [WIDTH...] | "
+                       "triangulation IN.h5\n");
   return 2;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "bench_analyze_voronoi: %s\n", e.what());

@@ -10,6 +10,10 @@
 #   engine    granpack: `granpack voronoi F.h5 --out V.h5`, i.e. read and validate the HDF5 packing,
 #                       tessellate, k-gamma statistics, write V.h5;
 #             granpack_engine: voronoi_periodic() alone, in-process (bench_analyze_voronoi engine);
+#             cgal_triangulation: CGAL's plain Delaunay triangulation of the points alone, in-process
+#                     (bench_analyze_voronoi triangulation): what the engine builds at the least (it adds
+#                     the ghost layer and the volumes), so voro++'s time over it caps the ratio of any
+#                     engine built on CGAL's triangulation;
 #             voro++: Debian's `voro++ -p -c "%i %v"` command line on the same points as "id x y z" text at
 #                     17 digits: its text parsing, the tessellation and its text output.
 #   cpu_seconds   user + system CPU time, the smallest of REPEAT interleaved runs (the machine is shared: CPU
@@ -67,6 +71,9 @@ for case in poisson fcc ls_jammed; do
       $TIME -f '%M' -o "$TMP/time.txt" "$BENCH_BIN/bench_analyze_voronoi" engine "$pts" > "$TMP/engine.tsv"
       cpu=$(awk -F'\t' 'NR == 2 { print $3 }' "$TMP/engine.tsv")
       keep_best "row[granpack_engine]" "$cpu $cpu $(cat "$TMP/time.txt")"
+      $TIME -f '%M' -o "$TMP/time.txt" "$BENCH_BIN/bench_analyze_voronoi" triangulation "$pts" > "$TMP/dt.tsv"
+      cpu=$(awk -F'\t' 'NR == 2 { print $2 }' "$TMP/dt.tsv")
+      keep_best "row[cgal_triangulation]" "$cpu $cpu $(cat "$TMP/time.txt")"
       if [ "$have_voro" = 1 ]; then
         v=$(timed voro++ -p -c '%i %v' 0 "$L" 0 "$L" 0 "$L" "$TMP/voro_in.txt")
         keep_best "row[voro++]" "$v"
@@ -79,7 +86,7 @@ for case in poisson fcc ls_jammed; do
     fi
     voro_rate=""
     if [ -n "${row[voro++]:-}" ]; then voro_rate=$(awk -v n="$n_actual" -v c="${row[voro++]%% *}" 'BEGIN{print n / c}'); fi
-    for engine in granpack granpack_engine voro++; do
+    for engine in granpack granpack_engine cgal_triangulation voro++; do
       [ -n "${row[$engine]:-}" ] || continue
       read -r cpu wall kib <<< "${row[$engine]}"
       pm=NA
