@@ -9,7 +9,9 @@ cd lonely/repo
 expect_ok "make test in the lonely clone" make test JOBS=2
 expect_ok "smoke tables in the lonely clone" snakemake --profile workflow/profiles/local --cores 2 \
   results/tables/points.tsv --config profile=smoke
-awk -F'\t' '$2 == "finney1970" && $5 == "ok" {ok = 1} END {exit !ok}' results/tables/points.tsv \
+# Columns by their header names (the table's columns have moved before): the Finney point's status is "ok".
+awk -F'\t' '/^#/ {next} !h {for (k = 1; k <= NF; k++) c[$k] = k; h = 1; next}
+  $c["point"] == "finney1970" && $c["status"] == "ok" {ok = 1} END {exit !ok}' results/tables/points.tsv \
   || fail "no imported Finney row in points.tsv: $(grep finney1970 results/tables/points.tsv | head -c 300)"
 grep -q 'missing' <(grep finney1970 results/tables/points.tsv) && fail "a Finney row is missing"
 finish
