@@ -43,7 +43,17 @@ for target in fuzz_text_import:text: fuzz_hdf5_read:hdf5:-fork=1:-ignore_crashes
   # Final statistics (fork mode: its last status line, with the count of ignored timeouts and crashes).
   grep -E '^(stat::number_of_executed_units|stat::new_units_added)|^#[0-9]+: cov' "$work/$exe.log" | tail -2 \
     | sed "s/^/fuzz: $exe /"
-  if [ $rc -ne 0 ]; then
+  # Fork mode exits with its last job's code, so an ignored crash or timeout in the last job would fail the
+  # run: there a run is good when the fork loop reached its time budget ("INFO: exiting: CODE time: Ts"),
+  # and its crashes are judged by the replays below.
+  ran_out=0
+  if [ -n "$extras" ]; then
+    t=$(sed -n 's/^INFO: exiting: [0-9-]* time: \([0-9]*\)s$/\1/p' "$work/$exe.log" | tail -1)
+    [ -n "$t" ] && [ "$t" -ge "$seconds" ] && ran_out=1
+  fi
+  if [ $rc -ne 0 ] && [ $ran_out = 1 ]; then
+    echo "fuzz: $exe ran its ${seconds}s (fork mode; exit $rc is its last job's, whose crash or timeout is ignored)"
+  elif [ $rc -ne 0 ]; then
     echo "FAIL: $exe (exit $rc); input saved under $build/crashes/:" >&2
     grep -E 'ERROR|SUMMARY|#[0-9]+ 0x' "$work/$exe.log" | head -20 >&2
     status=1
@@ -52,7 +62,10 @@ done
 for crash in "$build"/crashes/fuzz_hdf5_read-crash-*; do
   [ -e "$crash" ] || continue
   ASAN_OPTIONS=detect_leaks=0 "$build/fuzz/fuzz_hdf5_read" "$crash" > "$work/replay.log" 2>&1
-  first=$(grep -E '^ +#[0-9]+ 0x' "$work/replay.log" | grep -v -E 'interceptor|sanitizer|libc\.so' | head -1)
+  # The innermost frame that is neither the sanitizer's nor an allocator's (an out-of-memory report stops in
+  # ASan's malloc; the frame that asked for the memory decides).
+  first=$(grep -E '^ +#[0-9]+ 0x' "$work/replay.log" | grep -v -E 'interceptor|sanitizer|libc\.so' |
+    grep -v -E ' in (malloc|calloc|realloc|aligned_alloc|posix_memalign|free|operator new|operator delete)' | head -1)
   if [[ $first == *libhdf5* ]]; then
     echo "fuzz: inside libhdf5 (a documented limit): $(basename "$crash"): $(grep -m1 ERROR "$work/replay.log")"
   else
