@@ -75,9 +75,12 @@ for ((k = 1; k <= repeats; k++)); do
   if [ -n "${REFERENCE_LS:-}" ]; then
     (cd "$ref_dir" && rm -f stats.dat write.dat && /usr/bin/time -f '%U %S' -o time.txt "$REFERENCE_LS" input > stdout.txt)
     t=$(awk '{printf "%.2f", $1 + $2}' "$ref_dir/time.txt")
-    if [ "$ref_cpu" = not_measured ] || awk -v a="$t" -v b="$ref_cpu" 'BEGIN {exit !(a < b)}'; then ref_cpu=$t; fi
-    read -r ref_phi _ _ ref_events < <(tail -n 1 "$ref_dir/stats.dat") || true
-    [ -n "$ref_events" ] || { echo "granpack bench: the reference wrote no stats.dat line" >&2; exit 1; }
+    read -r phi_k _ _ events_k < <(tail -n 1 "$ref_dir/stats.dat") || true
+    [ -n "$events_k" ] || { echo "granpack bench: the reference wrote no stats.dat line" >&2; exit 1; }
+    # It seeds from the clock, so every run is another jam: phi and events go with the time kept.
+    if [ "$ref_cpu" = not_measured ] || awk -v a="$t" -v b="$ref_cpu" 'BEGIN {exit !(a < b)}'; then
+      ref_cpu=$t ref_phi=$phi_k ref_events=$events_k
+    fi
   fi
 done
 read -r cpu cps <<< "$best"  # the same jam every time (same seed): only the times differ

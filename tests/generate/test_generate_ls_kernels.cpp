@@ -234,14 +234,12 @@ ScreenScene random_screen_scene(Rng& rng, double sigma, double rate, double t0) 
 
 }  // namespace
 
-TEST_CASE("test_generate_ls_kernels the four-lane cell screen keeps exactly the scalar screen's candidates",
+TEST_CASE("test_generate_ls_kernels the two- and four-lane cell screens keep exactly the scalar screen's candidates",
           "[generate][ls]") {
   // The cell screen sees each partner through a given image; random images, and for the near-contact
   // partners the image that brings them next to i (so that both outcomes of the screen are common).
-  if (!four_lane_screen_available()) {
-    WARN("this processor has no AVX: the four-lane screens are not run here (the engine uses two lanes)");
-    return;
-  }
+  const bool four = four_lane_screen_available();
+  if (!four) WARN("this processor has no AVX: only the two-lane cell screen is compared");
   Rng rng(17);
   std::vector<CellCandidate> cand(64);
   std::vector<std::uint32_t> a(64 + 3), b(64), c(64);
@@ -257,19 +255,19 @@ TEST_CASE("test_generate_ls_kernels the four-lane cell screen keeps exactly the 
       const std::uint8_t near = image_code(m[0], m[1], m[2]);
       cand[s] = {s, rng.uniform() < 0.5 ? near : std::uint8_t(rng.uniform() * 27)};
     }
-    const std::uint32_t na = screen_cells(sc.body.data(), cand.data(), sc.count, sc.xi, sc.bi, sigma, rate, t0,
-                                          a.data(), true);
     const std::uint32_t nb = screen_cells_scalar(sc.body.data(), cand.data(), 0, sc.count, sc.xi, sc.bi, sigma, rate,
                                                  t0, b.data(), 0);
     const std::uint32_t nc = screen_cells(sc.body.data(), cand.data(), sc.count, sc.xi, sc.bi, sigma, rate, t0,
                                           c.data(), false);
-    REQUIRE(na == nb);
     REQUIRE(nc == nb);
-    for (std::uint32_t k = 0; k < na; ++k) {
-      REQUIRE(a[k] == b[k]);
-      REQUIRE(c[k] == b[k]);
+    for (std::uint32_t k = 0; k < nc; ++k) REQUIRE(c[k] == b[k]);
+    if (four) {
+      const std::uint32_t na = screen_cells(sc.body.data(), cand.data(), sc.count, sc.xi, sc.bi, sigma, rate, t0,
+                                            a.data(), true);
+      REQUIRE(na == nb);
+      for (std::uint32_t k = 0; k < na; ++k) REQUIRE(a[k] == b[k]);
     }
-    survivors += na;
+    survivors += nb;
   }
   CHECK(survivors > 10000);
 }
