@@ -56,7 +56,7 @@ row calendar 10000 0.0232
 
 # The target row, from fresh runs of the reference case, and the reference code on the same jam: the two
 # alternate LS_TARGET_REPEATS times (default 3) and each keeps its least CPU time, so that a drift of the
-# shared machine's speed (up to 1.4x within minutes here) hits both alike instead of making the ratio.
+# shared machine's speed (docs/performance.md) hits both alike instead of making the ratio.
 repeats=${LS_TARGET_REPEATS:-3}
 load=$(cut -d' ' -f1 /proc/loadavg)
 ref_cpu=not_measured ref_phi="" ref_events="" ref_rate="" ref_load=""
