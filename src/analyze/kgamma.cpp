@@ -7,7 +7,6 @@
 #include <gsl/gsl_sf_psi.h>
 
 #include <algorithm>
-#include <limits>
 #include <memory>
 
 #include "util/error.hpp"
@@ -71,19 +70,6 @@ double gamma_mle_shape(double s) {
     if (gsl_root_test_interval(lo, hi, 0.0, 1e-14) == GSL_SUCCESS) break;
   }
   return k;
-}
-
-double ks_distance_kgamma(std::vector<double> v, double k, double chi, double vmin) {
-  if (v.empty() || !(k > 0) || !(chi > 0) || !std::isfinite(k) || !std::isfinite(chi))
-    return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const double n = double(v.size());
-  double d = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const double F = kgamma_cdf(v[i], k, chi, vmin);
-    d = std::max({d, double(i + 1) / n - F, F - double(i) / n});
-  }
-  return d;
 }
 
 KGammaFit fit_kgamma(const std::vector<double>& v, double vmin) {

@@ -55,6 +55,10 @@ constexpr double kGammaUnresolvedBelow = 1e-12;
 
 // sup |F_n - F| of the sample v against the k-gamma with (k, chi, vmin).
 double ks_distance_kgamma(std::vector<double> v, double k, double chi, double vmin);
+namespace detail {
+// The same, counting the distribution function's evaluations (for the tests: most values need none).
+double ks_distance_kgamma(std::vector<double> v, double k, double chi, double vmin, std::size_t& evaluations);
+}  // namespace detail
 
 // One draw from Gamma(shape, 1): Marsaglia & Tsang (2000), written out over the project's portable Rng so
 // that a seed gives the same numbers everywhere; shape < 1 by the boost U^(1/shape) of shape + 1.

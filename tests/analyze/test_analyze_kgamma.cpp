@@ -1,9 +1,14 @@
 // analyze/: the k-gamma pieces against exact results (the shape equation, the density/distribution pair)
 // and against synthetic gamma samples, with tolerances from each estimator's own statistical error.
 #include <catch2/catch.hpp>
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_sf_psi.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 
 #include "analyze/kgamma.hpp"
 #include "util/rng.hpp"
@@ -162,4 +167,143 @@ TEST_CASE("test_analyze_kgamma nearly equal cells: large k from the series, null
   CHECK(std::isnan(g.k_mle));
   CHECK(std::isfinite(g.k_moment));
   CHECK(g.ks_fit == "moment");
+}
+
+// The KS distance as it was computed before branch and bound: F at every sorted value.
+static double ks_every_value(std::vector<double> v, double k, double chi, double vmin) {
+  if (v.empty() || !(k > 0) || !(chi > 0) || !std::isfinite(k) || !std::isfinite(chi))
+    return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double n = double(v.size());
+  double d = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double F = kgamma_cdf(v[i], k, chi, vmin);
+    d = std::max({d, double(i + 1) / n - F, F - double(i) / n});
+  }
+  return d;
+}
+
+static std::uint64_t bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+// Bit for bit the reference (NaN included), and the evaluation count of the branch and bound.
+static std::size_t check_same_as_every_value(const std::vector<double>& v, double k, double chi, double vmin) {
+  std::size_t evaluations = 0;
+  const double d = detail::ks_distance_kgamma(v, k, chi, vmin, evaluations), ref = ks_every_value(v, k, chi, vmin);
+  INFO("n = " << v.size() << ", k = " << k << ", chi = " << chi << ", vmin = " << vmin << ", D = " << d);
+  CHECK(bits(d) == bits(ref));
+  return evaluations;
+}
+
+TEST_CASE("test_analyze_kgamma KS branch and bound is bit for bit F at every value", "[analyze]") {
+  Rng rng(314);
+  const double vmin = kVoronoiVmin;
+  SECTION("gamma samples, fitted, true and far-off parameters") {
+    // Log-uniform sizes 1 .. 1e4, k across the pruned range to its limit, parameters from the fits (pruning
+    // bites least: D ~ 1/sqrt(n)), the true ones, and far off (D large), some values below vmin.
+    for (int t = 0; t < 300; ++t) {
+      const std::size_t n = 1 + std::size_t(std::exp(rng.uniform() * std::log(1e4)));
+      const double k = std::exp(std::log(0.2) + rng.uniform() * std::log(1e3 / 0.2)), chi = 0.01 + rng.uniform();
+      auto v = kgamma_sample(rng, n, k, chi, vmin);
+      if (t % 4 == 3)
+        for (double& x : v) x -= 0.05 * chi * k;  // some below vmin: F = 0 there
+      const KGammaFit f = fit_kgamma(v, vmin);
+      if (std::isfinite(f.k_mle)) check_same_as_every_value(v, f.k_mle, f.chi_mle, vmin);
+      if (std::isfinite(f.k_moment) && f.k_moment > 0) check_same_as_every_value(v, f.k_moment, f.chi_moment, vmin);
+      check_same_as_every_value(v, k, chi, vmin);
+      check_same_as_every_value(v, k * (0.5 + rng.uniform()), chi * (0.5 + rng.uniform()), vmin);
+    }
+  }
+  SECTION("n = 1e5: exact, and most values need no F") {
+    auto v = kgamma_sample(rng, 100000, 5.586, 0.05, vmin);
+    const KGammaFit f = fit_kgamma(v, vmin);
+    CHECK(check_same_as_every_value(v, f.k_mle, f.chi_mle, vmin) < v.size() / 20);
+    CHECK(check_same_as_every_value(v, 2 * f.k_mle, f.chi_mle / 2, vmin) < v.size() / 20);
+    CHECK(bits(ks_distance_kgamma(v, f.k_mle, f.chi_mle, vmin)) == bits(ks_every_value(v, f.k_mle, f.chi_mle, vmin)));
+    check_same_as_every_value(v, 12.0, 0.05 * 5.586 / 12, vmin);
+  }
+  SECTION("ties: values on a coarse grid, few distinct values, all equal") {
+    for (std::size_t n : {2, 3, 10, 1000, 30000}) {
+      auto v = kgamma_sample(rng, n, 5.586, 0.05, vmin);
+      for (double& x : v) x = vmin + std::round((x - vmin) * 20) / 20;
+      const KGammaFit f = fit_kgamma(v, vmin);
+      check_same_as_every_value(v, f.k_moment, f.chi_moment, vmin);
+      for (double& x : v) x = vmin + 0.1 * double(rng.below(3));
+      check_same_as_every_value(v, 5.586, 0.05, vmin);
+      check_same_as_every_value(v, 5.586, 0.05, vmin + 0.05);
+      std::fill(v.begin(), v.end(), 0.8);
+      check_same_as_every_value(v, 5.586, 0.05, vmin);
+    }
+  }
+  SECTION("a step: the distance is at an inner value, equal to its run's bound") {
+    // m values below vmin (F = 0), the rest far above (F = 1): D = max(m/n, 1 - m/n) at i = m - 1 or m,
+    // exactly the bound of a run around it, which a bound one value too tight or a slack of the wrong sign
+    // misses.
+    for (std::size_t n : {3, 4, 7, 64, 1000}) {
+      for (std::size_t m : {std::size_t(2), n / 2, n - 1}) {
+        std::vector<double> v(n);
+        for (std::size_t i = 0; i < n; ++i) v[i] = i < m ? vmin - 0.01 * double(i + 1) : vmin + 100 + double(i);
+        CHECK(check_same_as_every_value(v, 5.586, 0.05, vmin) > 0);
+        CHECK(ks_distance_kgamma(v, 5.586, 0.05, vmin) == std::max(double(m) / double(n), 1.0 - double(m) / double(n)));
+      }
+    }
+  }
+  SECTION("a near tie: the distance inside a run whose bound it attains, a hair above the one found first") {
+    // n = 65: the first midpoint is i = 32. F_i = 0 for i < 32 (below vmin), so D = 32/65 at i = 31; at
+    // i = 32, F a few ulps above 1/65 makes 33/65 - F_32 just below it, and the run (0, 32) has bound 32/65:
+    // pruning that is too aggressive by more than those ulps keeps the distance found first.
+    const std::size_t n = 65;
+    const double k = 5.586, nd = double(n);
+    std::vector<double> v(n);
+    for (std::size_t i = 0; i < 32; ++i) v[i] = -1.0 - double(i);
+    double x = gsl_cdf_gamma_Pinv(1 / nd, k, 1.0);
+    while (!(33 / nd - kgamma_cdf(x, k, 1.0, 0.0) < 32 / nd)) x = std::nextafter(x, 2 * x);
+    REQUIRE(32 / nd - (33 / nd - kgamma_cdf(x, k, 1.0, 0.0)) < 1e-14);
+    v[32] = x;
+    for (std::size_t i = 33; i < n; ++i)
+      v[i] = gsl_cdf_gamma_Pinv(1 / nd + double(i - 32) / 32 * (1 - 1.5 / nd), k, 1.0);
+    std::reverse(v.begin(), v.end());  // any order
+    CHECK(check_same_as_every_value(v, k, 1.0, 0.0) < n);
+    CHECK(ks_distance_kgamma(v, k, 1.0, 0.0) == 32 / nd);
+  }
+  SECTION("n = 1, NaN, infinities, non-finite vmin, invalid parameters: as before") {
+    check_same_as_every_value({0.9}, 5.586, 0.05, vmin);
+    check_same_as_every_value({0.5}, 5.586, 0.05, vmin);
+    auto v = kgamma_sample(rng, 1000, 5.586, 0.05, vmin);
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    for (double bad : {nan, inf, -inf}) {
+      auto w = v;
+      w[500] = bad;
+      w[3] = bad;
+      check_same_as_every_value(w, 5.586, 0.05, vmin);
+    }
+    for (double m : {nan, inf, -inf}) check_same_as_every_value(v, 5.586, 0.05, m);
+    check_same_as_every_value(v, 5.586, 1e-310, vmin);  // (x - vmin) / chi overflows to inf
+    for (double k : {0.0, -1.0, nan, inf}) CHECK(std::isnan(ks_distance_kgamma(v, k, 0.05, vmin)));
+    CHECK(std::isnan(ks_distance_kgamma(v, 5.586, 0.0, vmin)));
+    CHECK(std::isnan(ks_distance_kgamma({}, 5.586, 0.05, vmin)));
+  }
+  SECTION("large k, where GSL's distribution function is not monotone: as before") {
+    for (double k : {2e3, 5e4, 5e5, 1e6, 3e6}) {
+      auto v = kgamma_sample(rng, 3000, k, 1.0, 0.0);
+      check_same_as_every_value(v, k, 1.0, 0.0);
+      const KGammaFit f = fit_kgamma(v, 0.0);
+      if (std::isfinite(f.k_mle)) check_same_as_every_value(v, f.k_mle, f.chi_mle, 0.0);
+    }
+    // Quantiles of Gamma(5e5) (Wilson-Hilferty, F(x_i) ~ (i + 1/2)/n): every term is ~1/(2n) except where
+    // GSL's F jitters by far more (its series losing digits, x ~ 0.9986 k), and there an F that steps back
+    // hides a term from its run's bound: pruning such k without the guards differs from the reference.
+    const double k = 5e5;
+    for (std::size_t n : {300, 2000, 20000}) {
+      std::vector<double> v(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double z = gsl_cdf_ugaussian_Pinv((double(i) + 0.5) / double(n)), c = 1 / (9 * k);
+        v[i] = k * std::pow(1 - c + z * std::sqrt(c), 3);
+      }
+      check_same_as_every_value(v, k, 1.0, 0.0);
+    }
+  }
 }
