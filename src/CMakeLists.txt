@@ -19,3 +19,7 @@ add_executable(granpack ${GRANPACK_CLI_SOURCES})
 target_link_libraries(granpack PRIVATE granpack_lib)
 # build/bin/granpack: the one executable the tests, the workflow and outside scripts call.
 set_target_properties(granpack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# The clipping Voronoi engine's two files at -O3 (its short loops gain from it, the rest of the library does
+# not: docs/decisions.md); -O3 changes no bit here (no -ffast-math, no FMA in the baseline instruction set).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/analyze/voronoi_cell.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/analyze/voronoi_periodic_clip.cpp PROPERTIES COMPILE_OPTIONS "-O3")

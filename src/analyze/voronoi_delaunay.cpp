@@ -19,19 +19,18 @@ static_assert(std::is_base_of_v<HugeArenaAllocator<Tds::Cell>, Tds::Cell_range::
 
 namespace {
 
-using Exact = CGAL::Simple_cartesian<CGAL::Exact_rational>;
-
-Vec3 exact_circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3) {
-  auto e = [](const Point& p) { return Exact::Point_3(p.x(), p.y(), p.z()); };  // doubles convert exactly
-  const Exact::Point_3 c = CGAL::circumcenter(e(p0), e(p1), e(p2), e(p3));
-  return {CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z())};
-}
-
 // Vertices of the facet opposite vertex i of a cell (v0, v1, v2, v3), ordered (a, b, x) so that
 // orientation(a, b, x, v_i) is positive, as CGAL cells are positively oriented (even permutations of 0123).
 constexpr int kFacet[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};
 
 }  // namespace
+
+Vec3 exact_circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3) {
+  using Exact = CGAL::Simple_cartesian<CGAL::Exact_rational>;
+  auto e = [](const Point& p) { return Exact::Point_3(p.x(), p.y(), p.z()); };  // doubles convert exactly
+  const Exact::Point_3 c = CGAL::circumcenter(e(p0), e(p1), e(p2), e(p3));
+  return {CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z())};
+}
 
 void insert_sorted(Delaunay& dt, const std::vector<Point>& points) {
   std::vector<std::size_t> order(points.size());  // the property map's key type

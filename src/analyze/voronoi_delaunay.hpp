@@ -105,6 +105,9 @@ inline Vec3 to_vec(const Point& p) { return {p.x(), p.y(), p.z()}; }
 // previous one, so that locating it is a short walk), reporting progress on a terminal.
 void insert_sorted(Delaunay& dt, const std::vector<Point>& points);
 
+// The circumcentre of four non-coplanar points in exact rationals, rounded to doubles.
+Vec3 exact_circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3);
+
 // The circumcentre of a positively oriented tetrahedron; `exact` is set when rationals were needed.
 Vec3 circumcentre(const Point& p0, const Point& p1, const Point& p2, const Point& p3, bool& exact);
 

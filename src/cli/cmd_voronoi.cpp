@@ -60,7 +60,8 @@ int cmd_voronoi(int argc, char** argv) {
   f.summary = summary_attributes(summary);
   f.provenance.set("analysis", "voronoi");
   f.provenance.set("granpack_version", std::string(kVersion));
-  f.provenance.set("engine", "CGAL Delaunay_triangulation_3 (Epick); periodic: certified ghost layer");
+  f.provenance.set("engine", p.periodic() ? "cell by cell: bisector clipping, CGAL exact predicates (Epick)"
+                                          : "CGAL Delaunay_triangulation_3 (Epick)");
   f.provenance.set("boundary", f.boundary);
   if (!p.periodic()) f.provenance.set("margin", margin);
   const std::string input = storable_path(in), sha = sha256_file(in);
@@ -75,11 +76,13 @@ int cmd_voronoi(int argc, char** argv) {
     f.summary.add_to(j);
     j.set("boundary", f.boundary);
     j.set("margin", p.periodic() ? Json() : Json(margin));
-    j.set("ghosts", static_cast<long long>(cells.ghosts));
-    j.set("ghost_fixups", static_cast<long long>(cells.fixup_images));
-    j.set("ghost_width", p.periodic() ? Json(cells.ghost_width) : Json());
     j.set("exact_circumcentres", static_cast<long long>(cells.exact_circumcentres));
-    j.set("tetrahedra", static_cast<long long>(cells.tetrahedra));
+    if (p.periodic()) {
+      j.set("exact_tests", static_cast<long long>(cells.exact_tests));
+      j.set("vertices_per_cell", double(cells.cell_vertices) / double(p.size()));
+    } else {
+      j.set("tetrahedra", static_cast<long long>(cells.tetrahedra));
+    }
     j.set("wall_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     print_json(std::move(j), o);
   }

@@ -1,5 +1,5 @@
-// analyze/: the periodic and bounded Voronoi engines on random points: volumes tile the box, the ghost
-// layer's width changes nothing, tiny N (one point: the whole cube) works, the bounded engine agrees with the
+// analyze/: the periodic and bounded Voronoi engines on random points: volumes tile the box, the Delaunay
+// engine's ghost layer width changes nothing, tiny N (one point: the whole cube) works, the bounded engine agrees with the
 // periodic one on a periodic tiling, Poisson-Voronoi has Gilbert's k, and Finney's packing has its k and
 // packing fraction.
 #include <catch2/catch.hpp>
@@ -61,12 +61,12 @@ TEST_CASE("test_analyze_voronoi Poisson volumes tile the periodic box", "[analyz
   }
 }
 
-TEST_CASE("test_analyze_voronoi ghost width changes nothing", "[analyze]") {
+TEST_CASE("test_analyze_voronoi Delaunay engine: the ghost width changes nothing", "[analyze]") {
   // A thin layer forces certification searches, fix-up insertions and widenings; a thick one none. Both
   // must give the same cells to round-off (different triangulation orders: a few ulps of each cell).
   const Packing p = generate_poisson(4000, 5, 12.0);
-  const VoronoiCells thin = voronoi_periodic(p.positions, *p.box, 0.2);
-  const VoronoiCells thick = voronoi_periodic(p.positions, *p.box, 4.0);
+  const VoronoiCells thin = voronoi_periodic_delaunay(p.positions, *p.box, 0.2);
+  const VoronoiCells thick = voronoi_periodic_delaunay(p.positions, *p.box, 4.0);
   CHECK(thin.fixup_images > 0);
   CHECK(thick.fixup_images == 0);
   for (std::size_t i = 0; i < p.size(); ++i) REQUIRE(std::abs(thin.volume[i] - thick.volume[i]) < 1e-12);
@@ -94,7 +94,8 @@ TEST_CASE("test_analyze_voronoi tiny periodic inputs", "[analyze]") {
 
 TEST_CASE("test_analyze_voronoi bounded engine on a tiling equals the periodic engine", "[analyze]") {
   // 3x3x3 copies of a periodic sample as one bounded sample: the central copy's cells are periodic cells.
-  // The bounded path has no ghosts and no certificate, so this checks the ghost machinery independently.
+  // The bounded path has no ghosts, no certificate and no clipping: an independent check of both periodic
+  // engines.
   const double L = 4.0;
   const Packing p = generate_poisson(150, 8, L);
   Points tiled;
@@ -108,6 +109,7 @@ TEST_CASE("test_analyze_voronoi bounded engine on a tiling equals the periodic e
         }
   const VoronoiCells bounded = voronoi_bounded(tiled, wanted);
   const VoronoiCells periodic = voronoi_periodic(p.positions, L);
+  const VoronoiCells periodic_delaunay = voronoi_periodic_delaunay(p.positions, L);
   std::size_t k = 0;
   for (std::size_t i = 0; i < tiled.size(); ++i) {
     if (!wanted[i]) {
@@ -115,7 +117,8 @@ TEST_CASE("test_analyze_voronoi bounded engine on a tiling equals the periodic e
       continue;
     }
     REQUIRE(bounded.has_cell[i]);
-    REQUIRE(std::abs(bounded.volume[i] - periodic.volume[k++]) < 1e-12);
+    REQUIRE(std::abs(bounded.volume[i] - periodic.volume[k]) < 1e-12);
+    REQUIRE(std::abs(bounded.volume[i] - periodic_delaunay.volume[k++]) < 1e-12);
   }
 }
 

@@ -137,20 +137,20 @@ double max_error(const std::vector<double>& a, double b) { return max_error(a, s
 }  // namespace
 
 TEST_CASE("test_analyze_voronoi_lattices FCC and BCC, exact and jittered", "[analyze]") {
-  for (const Crystal& c : {fcc(10), bcc(10)}) {  // 4000 and 2000 cells
-    for (double jitter : {0.0, 1e-12, 1e-11, 1e-10, 1e-9}) {
-      INFO((c.faces.size() == 12 ? "FCC" : "BCC") << " jitter " << jitter);
-      const Points x = jitter == 0 ? c.ideal : jittered(c, jitter, 17);
-      const VoronoiCells v = voronoi_periodic(x, c.L);
-      REQUIRE(v.volume.size() == x.size());
-      const auto predicted = linear_prediction(c, x);
-      CHECK(max_error(v.volume, predicted) < 1e-12);
-      if (jitter <= 1e-10) CHECK(max_error(v.volume, c.V0) < 1e-9);
-      double sum = 0;
-      for (double vol : v.volume) sum += vol;
-      CHECK(std::abs(sum / (c.L * c.L * c.L) - 1) < 1e-12);
-    }
-  }
+  for (const Crystal& c : {fcc(10), bcc(10)})  // 4000 and 2000 cells
+    for (double jitter : {0.0, 1e-12, 1e-11, 1e-10, 1e-9})
+      for (bool clipping : {true, false}) {
+        INFO((c.faces.size() == 12 ? "FCC" : "BCC") << " jitter " << jitter << (clipping ? ", clipping" : ", Delaunay"));
+        const Points x = jitter == 0 ? c.ideal : jittered(c, jitter, 17);
+        const VoronoiCells v = clipping ? voronoi_periodic(x, c.L) : voronoi_periodic_delaunay(x, c.L);
+        REQUIRE(v.volume.size() == x.size());
+        const auto predicted = linear_prediction(c, x);
+        CHECK(max_error(v.volume, predicted) < 1e-12);
+        if (jitter <= 1e-10) CHECK(max_error(v.volume, c.V0) < 1e-9);
+        double sum = 0;
+        for (double vol : v.volume) sum += vol;
+        CHECK(std::abs(sum / (c.L * c.L * c.L) - 1) < 1e-12);
+      }
 }
 
 TEST_CASE("test_analyze_voronoi_lattices HCP, a bounded crystal", "[analyze]") {

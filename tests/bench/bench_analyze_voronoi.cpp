@@ -1,15 +1,14 @@
 // Voronoi engine benchmark helper (tests/bench/bench_voronoi.sh drives it).
 //   bench_analyze_voronoi points CASE N SEED OUT.h5   write a periodic packing: CASE = poisson | fcc (FCC
 //                                                      crystal, nearest distance 1, jittered by 0.05 d)
-//   bench_analyze_voronoi engine IN.h5 [WIDTH...]     tessellate in-process for each ghost width factor,
-//                                                      TSV: width cpu_seconds cells_per_second and the
-//                                                      engine's counts (ghosts, fix-ups, exact circumcentres)
-//   bench_analyze_voronoi triangulation IN.h5         CGAL's plain Delaunay triangulation of the points alone
-//                                                      (default bases, Epick, range insertion; no ghosts, no
-//                                                      volumes): CPU seconds. The engine builds this and more,
-//                                                      so its time bounds what any engine on CGAL can reach.
-#include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+//   bench_analyze_voronoi engine IN.h5                the periodic engine (clipping) in-process, TSV: CPU
+//                                                      seconds, cells per second, its counts (exact tests,
+//                                                      exact vertices, vertices per cell), the volume sum's
+//                                                      relative error
+//   bench_analyze_voronoi delaunay IN.h5 [WIDTH...]   the Delaunay engine (the independent check) for each
+//                                                      ghost width factor: CPU seconds and its counts
+//                                                      (ghosts, fix-ups, exact circumcentres), and the largest
+//                                                      difference from the clipping engine's volumes
 #include <sys/resource.h>
 
 #include <cmath>
@@ -30,6 +29,12 @@ static double cpu_seconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+static double volume_error(const VoronoiCells& v, double L) {
+  double sum = 0;
+  for (double x : v.volume) sum += x;
+  return sum / (L * L * L) - 1;
 }
 
 static Packing fcc(std::size_t n_target, std::uint64_t seed, double jitter) {
@@ -67,38 +72,38 @@ int main(int argc, char** argv) try {
     std::printf("%zu\n", p.size());
     return 0;
   }
-  if (mode == "engine" && argc >= 3) {
+  if (mode == "engine" && argc == 3) {
     const Packing p = read_packing(argv[2]);
-    std::printf("width\tn\tcpu_seconds\tcells_per_second\tghosts\tfixups\twidenings\texact\ttetrahedra"
+    std::printf("engine\tn\tcpu_seconds\tcells_per_second\texact_tests\texact_vertices\tvertices_per_cell"
                 "\tvolume_error\n");
+    const double t0 = cpu_seconds();
+    const VoronoiCells v = voronoi_periodic(p.positions, *p.box);
+    const double t = cpu_seconds() - t0;
+    std::printf("clip\t%zu\t%.4f\t%.4g\t%zu\t%zu\t%.3f\t%.3g\n", p.size(), t, p.size() / t, v.exact_tests,
+                v.exact_circumcentres, double(v.cell_vertices) / p.size(), volume_error(v, *p.box));
+    return 0;
+  }
+  if (mode == "delaunay" && argc >= 3) {
+    const Packing p = read_packing(argv[2]);
+    const VoronoiCells clip = voronoi_periodic(p.positions, *p.box);
+    std::printf("width\tn\tcpu_seconds\tcells_per_second\tghosts\tfixups\twidenings\texact\ttetrahedra"
+                "\tvolume_error\tmax_difference_from_clip\n");
     for (int a = 3; a < argc || a == 3; ++a) {
       const double width = a < argc ? std::atof(argv[a]) : kGhostWidthFactor;
       const double t0 = cpu_seconds();
-      const VoronoiCells v = voronoi_periodic(p.positions, *p.box, width);
+      const VoronoiCells v = voronoi_periodic_delaunay(p.positions, *p.box, width);
       const double t = cpu_seconds() - t0;
-      double sum = 0;
-      for (double x : v.volume) sum += x;
-      const double L3 = *p.box * *p.box * *p.box;
-      std::printf("%g\t%zu\t%.4f\t%.4g\t%zu\t%zu\t%d\t%zu\t%zu\t%.3g\n", width, p.size(), t, p.size() / t, v.ghosts,
-                  v.fixup_images, v.widenings, v.exact_circumcentres, v.tetrahedra, sum / L3 - 1);
+      double diff = 0;
+      for (std::size_t i = 0; i < p.size(); ++i) diff = std::max(diff, std::abs(v.volume[i] - clip.volume[i]));
+      std::printf("%g\t%zu\t%.4f\t%.4g\t%zu\t%zu\t%d\t%zu\t%zu\t%.3g\t%.3g\n", width, p.size(), t, p.size() / t,
+                  v.ghosts, v.fixup_images, v.widenings, v.exact_circumcentres, v.tetrahedra,
+                  volume_error(v, *p.box), diff);
       if (a >= argc) break;
     }
     return 0;
   }
-  if (mode == "triangulation" && argc == 3) {
-    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-    const Packing p = read_packing(argv[2]);
-    std::vector<K::Point_3> points;
-    points.reserve(p.size());
-    for (const Vec3& x : p.positions) points.emplace_back(x[0], x[1], x[2]);
-    const double t0 = cpu_seconds();
-    const CGAL::Delaunay_triangulation_3<K> dt(points.begin(), points.end());
-    const double t = cpu_seconds() - t0;
-    std::printf("n\tcpu_seconds\ttetrahedra\n%zu\t%.4f\t%zu\n", p.size(), t, dt.number_of_finite_cells());
-    return 0;
-  }
-  std::fprintf(stderr, "usage: bench_analyze_voronoi points CASE N SEED OUT.h5 | engine IN.h5 [WIDTH...] | "
-                       "triangulation IN.h5\n");
+  std::fprintf(stderr, "usage: bench_analyze_voronoi points CASE N SEED OUT.h5 | engine IN.h5 | "
+                       "delaunay IN.h5 [WIDTH...]\n");
   return 2;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "bench_analyze_voronoi: %s\n", e.what());

@@ -9,11 +9,10 @@
 #             issue's jammed case), at JAMMED_SIZES only (default 10^4, 10^5: the jam of 10^6 takes too long)
 #   engine    granpack: `granpack voronoi F.h5 --out V.h5`, i.e. read and validate the HDF5 packing,
 #                       tessellate, k-gamma statistics, write V.h5;
-#             granpack_engine: voronoi_periodic() alone, in-process (bench_analyze_voronoi engine);
-#             cgal_triangulation: CGAL's plain Delaunay triangulation of the points alone, in-process
-#                     (bench_analyze_voronoi triangulation): what the engine builds at the least (it adds
-#                     the ghost layer and the volumes), so voro++'s time over it caps the ratio of any
-#                     engine built on CGAL's triangulation;
+#             granpack_engine: voronoi_periodic() alone, in-process (bench_analyze_voronoi engine): the
+#                     clipping engine;
+#             granpack_delaunay: voronoi_periodic_delaunay() alone, in-process (bench_analyze_voronoi
+#                     delaunay): the Delaunay engine with its ghost layer, kept as the clipping engine's check;
 #             voro++: Debian's `voro++ -p -c "%i %v"` command line on the same points as "id x y z" text at
 #                     17 digits: its text parsing, the tessellation and its text output.
 #   cpu_seconds   user + system CPU time, the smallest of REPEAT interleaved runs (the machine is shared: CPU
@@ -59,8 +58,8 @@ for case in poisson fcc ls_jammed; do
     L=$("$GRANPACK" info "$pts" --json | sed 's/.*"box": \([^,]*\),.*/\1/')
     "$GRANPACK" export "$pts" --out "$TMP/points.txt"
     awk '!/^#/ { print NR, $1, $2, $3 }' "$TMP/points.txt" > "$TMP/voro_in.txt"
-    # Interleaved repeats (granpack, its engine in-process, voro++), so that load drifts hit all three alike;
-    # the engine reports its own CPU seconds (third column of its TSV row).
+    # Interleaved repeats (granpack, its engine in-process, the Delaunay engine in-process, voro++), so that
+    # load drifts hit all alike; the engines report their own CPU seconds (third column of their TSV rows).
     declare -A row=()
     speedups=()
     have_voro=0
@@ -71,9 +70,9 @@ for case in poisson fcc ls_jammed; do
       $TIME -f '%M' -o "$TMP/time.txt" "$BENCH_BIN/bench_analyze_voronoi" engine "$pts" > "$TMP/engine.tsv"
       cpu=$(awk -F'\t' 'NR == 2 { print $3 }' "$TMP/engine.tsv")
       keep_best "row[granpack_engine]" "$cpu $cpu $(cat "$TMP/time.txt")"
-      $TIME -f '%M' -o "$TMP/time.txt" "$BENCH_BIN/bench_analyze_voronoi" triangulation "$pts" > "$TMP/dt.tsv"
-      cpu=$(awk -F'\t' 'NR == 2 { print $2 }' "$TMP/dt.tsv")
-      keep_best "row[cgal_triangulation]" "$cpu $cpu $(cat "$TMP/time.txt")"
+      $TIME -f '%M' -o "$TMP/time.txt" "$BENCH_BIN/bench_analyze_voronoi" delaunay "$pts" > "$TMP/dt.tsv"
+      cpu=$(awk -F'\t' 'NR == 2 { print $3 }' "$TMP/dt.tsv")
+      keep_best "row[granpack_delaunay]" "$cpu $cpu $(cat "$TMP/time.txt")"
       if [ "$have_voro" = 1 ]; then
         v=$(timed voro++ -p -c '%i %v' 0 "$L" 0 "$L" 0 "$L" "$TMP/voro_in.txt")
         keep_best "row[voro++]" "$v"
@@ -86,7 +85,7 @@ for case in poisson fcc ls_jammed; do
     fi
     voro_rate=""
     if [ -n "${row[voro++]:-}" ]; then voro_rate=$(awk -v n="$n_actual" -v c="${row[voro++]%% *}" 'BEGIN{print n / c}'); fi
-    for engine in granpack granpack_engine cgal_triangulation voro++; do
+    for engine in granpack granpack_engine granpack_delaunay voro++; do
       [ -n "${row[$engine]:-}" ] || continue
       read -r cpu wall kib <<< "${row[$engine]}"
       pm=NA

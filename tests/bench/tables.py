@@ -96,15 +96,15 @@ def voronoi_rows(rows):
                        "cells/s", "voro++ command line" if peer else "", num(peer["cpu_seconds"]) if peer else None,
                        paired if paired is not None else (num(r["ratio_vs_voro"]) if peer else None),
                        r["load_average"]))
-    # CGAL's bare triangulation of the same points: the floor of any engine built on it, so voro++'s CPU
-    # seconds over it cap the speedup such an engine can show (a row per size, after the engine's rows).
+    # The Delaunay engine in-process (the clipping engine's independent check): its speed beside voro++'s
+    # (a row per size, after the command's rows).
     for r in rows:
-        if r["engine"] != "cgal_triangulation":
+        if r["engine"] != "granpack_delaunay":
             continue
         peer = by_key.get((r["case"], r["n"], "voro++"))
         cpu, pcpu = num(r["cpu_seconds"]), num(peer["cpu_seconds"]) if peer else None
-        out.append(row("voronoi", f"{r['case']}: CGAL triangulation alone (cap)", int(r["n"]), cpu,
-                       num(r["cells_per_second"]), "points/s", "voro++ command line" if peer else "", pcpu,
+        out.append(row("voronoi", f"{r['case']}: Delaunay engine (the check), in-process", int(r["n"]), cpu,
+                       num(r["cells_per_second"]), "cells/s", "voro++ command line" if peer else "", pcpu,
                        pcpu / cpu if pcpu and cpu else None, r["load_average"]))
     return out
 

@@ -52,7 +52,7 @@ class Tables(unittest.TestCase):
                ["poisson", 1000, "voro++", 0.03, 0.03, 3.3e4, 3, 1.0, "NA", 2],
                ["poisson", 100000, "granpack", 2.0, 2.0, 5e4, 100, 1.2, 1.1, 2],
                ["poisson", 100000, "voro++", 2.4, 2.4, 4.2e4, 12, 1.0, "NA", 2],
-               ["poisson", 100000, "cgal_triangulation", 0.8, 0.8, 1.25e5, 50, 3.0, "NA", 2]]
+               ["poisson", 100000, "granpack_delaunay", 0.8, 0.8, 1.25e5, 50, 3.0, "NA", 2]]
         summary, md = self.run_tables([target, ref], vor)
         ls = [r for r in summary if r["engine"] == "ls"]
         self.assertEqual(len(ls), 2)
@@ -60,11 +60,11 @@ class Tables(unittest.TestCase):
         self.assertEqual((ls[1]["cpu_seconds"], ls[1]["rate_unit"]), ("40", "events/s"))
         self.assertIn("phi 0.6290; ours 0.6288", ls[1]["case"])
         v = [r for r in summary if r["engine"] == "voronoi"]
-        # the paired median, as recorded; then the cap: voro++'s 2.4 s over CGAL's bare triangulation's 0.8 s
+        # the paired median, as recorded; then the Delaunay engine: voro++'s 2.4 s over its 0.8 s
         self.assertEqual([float(r["speedup"]) for r in v[:2]], [1.25, 1.1])
         self.assertEqual(len(v), 3)
         self.assertAlmostEqual(float(v[2]["speedup"]), 2.4 / 0.8, places=12)
-        self.assertIn("CGAL triangulation alone", v[2]["case"])
+        self.assertIn("Delaunay engine (the check)", v[2]["case"])
         self.assertIn("b = 1", md)  # 0.02 -> 2.0 s over 1e3 -> 1e5: exponent exactly 1
 
     def test_reference_not_run_says_not_measured(self):

@@ -155,7 +155,7 @@ class Attempt {
 
 }  // namespace
 
-VoronoiCells voronoi_periodic(const Points& x, double L, double width_factor) {
+VoronoiCells voronoi_periodic_delaunay(const Points& x, double L, double width_factor) {
   const std::size_t n = x.size();
   if (n < 1) throw Error("voronoi: no points");
   if (n >= kNone / 64) throw Error("voronoi: too many points for 32-bit indices");
