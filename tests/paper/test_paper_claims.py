@@ -316,6 +316,25 @@ class Fixtures(unittest.TestCase):
         self.assertEqual(res["k_poisson"].numbers["z"], "1.3")
         self.assertIn("not inside +-1%", res["k_poisson"].reason)
 
+    def test_a_point_on_a_window_edge_is_in_whatever_its_last_bit(self):
+        # The arrest at phi = 0.1 measures rho = 0.1 to round-off, either side of it: both are in rho >= 0.1.
+        for rho in (0.1, 0.10000000000000002, 0.099999999999999992):
+            self.assertTrue(st.in_window(rho, (0.1, 0.75)))
+        self.assertFalse(st.in_window(0.0999999, (0.1, 0.75)))
+        self.assertFalse(st.in_window(0.7500001, (0.1, 0.75)))
+        curve = st.Curve([(0.099999999999999992, 1.0, None), (0.2, 2.0, None), (0.09, 0.0, None)])
+        self.assertEqual(curve.window(0.1, 0.75).xs(), [0.099999999999999992, 0.2])
+        # and the claims read the same table alike either side of the edge
+        verdicts = []
+        for rho in ("0.10000000000000002", "0.099999999999999992"):
+            def nudge(r, rho=rho):
+                if r["status"] == "ok" and abs(float(r["rho"]) - 0.1) < 1e-6:
+                    r.update(rho=rho)
+                return r
+            with tempfile.TemporaryDirectory() as d:
+                verdicts.append({r.id: (r.verdict, r.reproduced) for r in pc.evaluate(pc.Data(self.rewrite(d, "points", nudge)))})
+        self.assertEqual(verdicts[0], verdicts[1])
+
     def test_untestable_claims_are_counted(self):
         with tempfile.TemporaryDirectory() as d:
             paths = self.rewrite(d, "points", lambda r: r if r["status"] != "ok" or float(r["rho"]) <= 0.672

@@ -120,7 +120,7 @@ class Layout:
         self.branches = {}
         for r in data.rows("points"):
             b = data.branch(r)
-            if b is None or r["rho"] is None or r[column] is None or not window[0] <= r["rho"] <= window[1]:
+            if b is None or r["rho"] is None or r[column] is None or not st.in_window(r["rho"], window):
                 continue
             se, n, method = r.get(column + "_se"), r.get("replicates"), r.get("se_method") or ""
             if se is None or se <= 0:

@@ -96,7 +96,7 @@ class Data:
         pts = []
         for r in self.rows(name):
             if r["series"] in series and (where is None or where(r)) and r["rho"] is not None \
-                    and r[column] is not None and window[0] <= r["rho"] <= window[1]:
+                    and r[column] is not None and st.in_window(r["rho"], window):
                 se = br.point_error(r.get(column + "_se"), r.get("replicates"), r.get("se_method"), STUDENT_T)
                 pts.append((r["rho"], r[column], se))
         return st.Curve(pts)

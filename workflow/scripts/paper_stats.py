@@ -20,6 +20,16 @@ DRAWS = 2000
 SEED = 20080101
 
 
+# A window's edges hold the points within this of them: design densities (an arrest at phi = 0.1) sit on the
+# edges, and their measured rho equals them only to round-off, whose last bit must not decide the claim.
+WINDOW_EDGE_TOLERANCE = 1e-9
+
+
+def in_window(x, window):
+    """lo <= x <= hi for window (lo, hi), the edges widened by WINDOW_EDGE_TOLERANCE."""
+    return window[0] - WINDOW_EDGE_TOLERANCE <= x <= window[1] + WINDOW_EDGE_TOLERANCE
+
+
 class Curve:
     """Points (x, y, se) sorted by x; se may be None where the table has no error bar."""
 
@@ -39,7 +49,7 @@ class Curve:
         return [p[2] for p in self.points]
 
     def window(self, lo, hi):
-        return Curve([p for p in self.points if lo <= p[0] <= hi])
+        return Curve([p for p in self.points if in_window(p[0], (lo, hi))])
 
     def has_errors(self):
         return all(se is not None and se > 0 for se in self.ses())
