@@ -4,6 +4,7 @@
 #include "util/sha256.hpp"
 
 #if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
 #include <immintrin.h>
 
 namespace granpack::detail {
@@ -48,9 +49,12 @@ namespace granpack::detail {
   _mm_storeu_si128(reinterpret_cast<__m128i*>(state + 4), _mm_alignr_epi8(dchg, feba, 8));
 }
 
+// CPUID itself rather than __builtin_cpu_supports, which clang (the fuzz build) does not know "sha" for:
+// leaf 1 ECX bits 9 (SSSE3) and 19 (SSE4.1), leaf 7 EBX bit 29 (SHA).
 bool sha256_shani_supported() {
-  __builtin_cpu_init();  // may run before libgcc's own initialisation (a static initialiser's call)
-  return __builtin_cpu_supports("sha") && __builtin_cpu_supports("sse4.1") && __builtin_cpu_supports("ssse3");
+  unsigned a, b, c, d;
+  if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & (1u << 9)) || !(c & (1u << 19))) return false;
+  return __get_cpuid_count(7, 0, &a, &b, &c, &d) && (b & (1u << 29));
 }
 
 }  // namespace granpack::detail

@@ -4,7 +4,8 @@
 set(GRANPACK_FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/src/util/atomic_file.cpp ${PROJECT_SOURCE_DIR}/src/util/huge_pages.cpp
   ${PROJECT_SOURCE_DIR}/src/util/json.cpp ${PROJECT_SOURCE_DIR}/src/util/options.cpp
-  ${PROJECT_SOURCE_DIR}/src/util/sha256.cpp ${PROJECT_SOURCE_DIR}/src/geometry/cell_grid.cpp
+  ${PROJECT_SOURCE_DIR}/src/util/sha256.cpp ${PROJECT_SOURCE_DIR}/src/util/sha256_shani.cpp
+  ${PROJECT_SOURCE_DIR}/src/geometry/cell_grid.cpp
   ${PROJECT_SOURCE_DIR}/src/io/attributes.cpp ${PROJECT_SOURCE_DIR}/src/io/hdf5_file.cpp
   ${PROJECT_SOURCE_DIR}/src/io/packing.cpp ${PROJECT_SOURCE_DIR}/src/io/text_packing.cpp)
 add_library(granpack_fuzz_io STATIC ${GRANPACK_FUZZ_SOURCES})
