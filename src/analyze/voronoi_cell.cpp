@@ -262,15 +262,16 @@ bool ClippedCell::clip(const Vec3& r) {
   const auto d = static_cast<std::uint16_t>(planes_.size());
   const double r2 = r.squaredNorm(), r1 = r.cwiseAbs().sum();
   const int found = four_lanes_ ? classify_avx(r, r2, r1) : classify(r, r2, r1);
+  if (!found) return false;  // every vertex clearly kept
   bool any = found & 1;
-  if (found & 2) {
-    planes_.push_back({r, r2, std::sqrt(r2), r1});
+  planes_.push_back({r, r2, std::sqrt(r2), r1});  // plane d, dropped again if the exact tests keep all
+  if (found & 2)
     for (std::size_t t = 0; t < count_; ++t)
       if (state_[t] == 2) any |= (state_[t] = cuts_exactly(t, d)) != 0;
+  if (!any) {
     planes_.pop_back();
+    return false;
   }
-  if (!any) return false;
-  planes_.push_back({r, r2, std::sqrt(r2), r1});
   // The hole's boundary: edges x -> y of cut triangles whose twin y -> x is kept.
   std::size_t cuts = 0, holes = 0;
   {

@@ -23,7 +23,8 @@ struct Candidate {
   Vec3 r;  // from the grain to the neighbour's image
 };
 
-// Points binned into m^3 cells of side h = L / m, grain ids in cell order.
+// Points binned into m^3 cells of side h = L / m, about four grains to a cell (the fastest
+// measured: docs/decisions.md), grain ids in cell order.
 struct Grid {
   int m = 1;
   double h = 0;
@@ -82,7 +83,6 @@ class Search {
   // x that the shell holds (whole rows on its faces y, z = +-s, the two end cells elsewhere), each row one
   // run of memory where it does not wrap.
   void gather(int s, double reach2, double skip2 = -1) {
-    skip2_ = skip2;
     for (int oz = -s; oz <= s; ++oz) {
       const double gz = gap(2, oz);
       if (gz * gz > reach2) continue;
@@ -94,10 +94,10 @@ class Search {
         g_.wrap(c_[2] + oz, qz, sz);
         const std::size_t row = (std::size_t(qz) * g_.m + qy) * g_.m;
         if (s == 0 || std::abs(oz) == s || std::abs(oy) == s) {
-          row_range(-s, s, row, sy, sz, gyz, reach2);
+          row_range(-s, s, row, sy, sz, gyz, reach2, skip2);
         } else {
-          row_range(-s, -s, row, sy, sz, gyz, reach2);
-          row_range(s, s, row, sy, sz, gyz, reach2);
+          row_range(-s, -s, row, sy, sz, gyz, reach2, skip2);
+          row_range(s, s, row, sy, sz, gyz, reach2, skip2);
         }
       }
     }
@@ -142,25 +142,25 @@ class Search {
   }
 
   // The cells at x offsets o0 .. o1 of one row (row: its first cell's index; sy, sz: its images' shifts).
-  void row_range(int o0, int o1, std::size_t row, int sy, int sz, double gyz, double reach2) {
+  void row_range(int o0, int o1, std::size_t row, int sy, int sz, double gyz, double reach2, double skip2) {
     while (o0 <= o1 && gyz + gap(0, o0) * gap(0, o0) > reach2) ++o0;  // trim the ends out of reach
     while (o1 >= o0 && gyz + gap(0, o1) * gap(0, o1) > reach2) --o1;
     if (o0 > o1) return;
     const int u0 = c_[0] + o0, u1 = c_[0] + o1;
     if (u0 >= 0 && u1 < g_.m) {  // no wrap along x: one run
-      points(g_.start[row + u0], g_.start[row + u1 + 1], 0, sy, sz, reach2);
+      points(g_.start[row + u0], g_.start[row + u1 + 1], 0, sy, sz, reach2, skip2);
       return;
     }
     for (int u = u0; u <= u1; ++u) {
       int qx, sx;
       g_.wrap(u, qx, sx);
-      points(g_.start[row + qx], g_.start[row + qx + 1], sx, sy, sz, reach2);
+      points(g_.start[row + qx], g_.start[row + qx + 1], sx, sy, sz, reach2, skip2);
     }
   }
 
   // Branch-free: whether a grain is in reach is a coin flip. The grain itself (same image) is dropped by
   // giving it an infinite distance.
-  void points(std::size_t j0, std::size_t j1, int sx, int sy, int sz, double reach2) {
+  void points(std::size_t j0, std::size_t j1, int sx, int sy, int sz, double reach2, double skip2) {
     if (cand_.size() < n_ + (j1 - j0)) cand_.resize(2 * (n_ + (j1 - j0)));
     Candidate* out = cand_.data();
     const Vec3 offset(sx * L_, sy * L_, sz * L_);
@@ -174,7 +174,7 @@ class Search {
       r2 = j == self ? std::numeric_limits<double>::infinity() : r2;
       duplicate |= r2 == 0;
       out[n].r2 = r2, out[n].r = r;
-      n += (r2 <= reach2) & (r2 > skip2_);
+      n += (r2 <= reach2) & (r2 > skip2);
     }
     if (duplicate) throw Error("voronoi: two grains at the same position");
     n_ = n;
@@ -188,7 +188,6 @@ class Search {
   double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0}, gap0_ = 0;
   std::vector<Candidate> cand_, order_;
   std::size_t n_ = 0;  // gathered: cand_[0, n_)
-  double skip2_ = -1;
   std::vector<int> bucket_;
 };
 
@@ -210,7 +209,9 @@ VoronoiCells voronoi_periodic(const Points& x, double L) {
   Progress progress("voronoi");
   std::size_t done = 0;
   double last_reach = 1e150;  // the first grain: every grain (squares stay finite; the grain itself is at inf)
+  // One gathered grain: the closest pair's candidate, then a cut if it can still reach the cell.
   const auto clip = [&](double r2, const Vec3& r) {
+    min_r2 = std::min(min_r2, r2);
     const double lim = 2 * cell.radius();
     if (r2 > lim * lim) return false;
     cell.clip(r);
@@ -231,10 +232,7 @@ VoronoiCells voronoi_periodic(const Points& x, double L) {
           const double guess2 = last_reach * last_reach * (1.25 * 1.25);
           search.gather(0, guess2);
           search.gather(1, guess2);
-          search.visit(true, [&](double r2, const Vec3& r) {
-            min_r2 = std::min(min_r2, r2);
-            return clip(r2, r);
-          });
+          search.visit(true, clip);
           if (2 * cell.radius() > std::sqrt(guess2)) {
             const double reach = 2 * cell.radius();
             search.gather(0, reach * reach, guess2);
@@ -242,10 +240,7 @@ VoronoiCells voronoi_periodic(const Points& x, double L) {
           }
           for (int s = 2;; ++s) {
             // The outer grains mostly miss the cell: their order matters little.
-            search.visit(false, [&](double r2, const Vec3& r) {
-              min_r2 = std::min(min_r2, r2);
-              return clip(r2, r);
-            });
+            search.visit(false, clip);
             const double reach = 2 * cell.radius();
             if (search.covered(s) > reach) break;
             search.gather(s, reach * reach);
