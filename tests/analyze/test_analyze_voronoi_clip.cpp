@@ -128,6 +128,10 @@ TEST_CASE("test_analyze_voronoi_clip the simple cubic lattice: unit cubes", "[an
   }
 }
 
+// Tolerances: either engine's cell is a sum of ~100 pyramids from vertices accurate to ~1e-15 of the cell
+// size (exact rationals where floating point is not), so two engines agree to ~1e-14 of a cell; 1e-13 leaves
+// a factor 10. Cells spanning much of the box (clusters, tiny inputs, the 600-face cell's neighbours) sum
+// pyramids of very different sizes: 1e-12.
 TEST_CASE("test_analyze_voronoi_clip agrees with the Delaunay engine", "[analyze]") {
   SECTION("Poisson points") {
     const Packing p = generate_poisson(3000, 77, std::nullopt);
@@ -136,7 +140,9 @@ TEST_CASE("test_analyze_voronoi_clip agrees with the Delaunay engine", "[analyze
     CHECK(max_relative_difference(a, b, L) < 1e-13);
     CHECK(relative_sum_error(a, L) < 1e-12);
     CHECK(a.min_distance == Approx(b.min_distance).epsilon(1e-15));
-    CHECK(double(a.cell_vertices) / 3000 == Approx(27.07).epsilon(0.02));  // 96 pi^2 / 35: Meijering 1953
+    // 96 pi^2 / 35 (Meijering 1953); the count per cell scatters by ~6.7, so the mean of 3000 by ~0.45 %:
+    // 2 % is a 4-sigma test
+    CHECK(double(a.cell_vertices) / 3000 == Approx(27.07).epsilon(0.02));
   }
   SECTION("a dense random packing (random sequential addition, phi 0.3)") {
     const double L = 12.0;
