@@ -138,6 +138,7 @@ class Engine {
   // Memory-latency hiding (no effect on results): ask for the lines a prediction of i will read, or for the
   // bodies of i's listed neighbours, before they are needed. At N >= 1e5 the state does not fit in cache.
   void prefetch_for_prediction(std::uint32_t i) const;
+  void prefetch_bodies(const std::uint32_t* list, std::uint32_t count) const;
   void prefetch_neighbours(std::uint32_t i) const;
   void predict_listed(std::uint32_t i);
   double transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "generate/ls/candidate_screen.hpp"
+#include "generate/ls/cell_faces.hpp"
 #include "generate/ls/collision_law.hpp"
 #include "generate/ls/pair_prediction.hpp"
 #include "geometry/box.hpp"
@@ -91,24 +92,7 @@ void Engine<Calendar>::schedule(std::uint32_t i, double t, EventKind kind, std::
 
 template <class Calendar>
 double Engine<Calendar>::transfer_time(std::uint32_t i, const double xi[3], std::uint8_t& face) const {
-  const Body& bi = body_[i];
-  const double w = cells_.width();
-  const auto& ci = state_[i].coord;
-  double best = kNever;
-  for (int k = 0; k < 3; ++k) {
-    double tk;
-    if (bi.v[k] > 0) {
-      tk = (double(ci[k] + 1) * w - xi[k]) / bi.v[k];
-    } else if (bi.v[k] < 0) {
-      tk = (double(ci[k]) * w - xi[k]) / bi.v[k];
-    } else {
-      continue;
-    }
-    if (tk < best) {
-      best = tk;
-      face = std::uint8_t(2 * k + (bi.v[k] > 0 ? 1 : 0));
-    }
-  }
+  double best = delay_to_face(xi, body_[i].v, state_[i].coord.data(), cells_.width(), face);
   if (best < 0) best = 0;  // a centre a rounding error past its face: cross now
   return now_ + best;
 }
@@ -141,19 +125,38 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
     cell_image[q++] = image;
     cells_.prefetch(c);
   });
-  if (candidates_.size() < 27 * std::size_t(cells_.capacity())) candidates_.resize(27 * std::size_t(cells_.capacity()));
+  const std::size_t room = 27 * std::size_t(cells_.capacity()) + 4;
+  if (candidates_.size() < room) candidates_.resize(room);
   CellCandidate* cand = candidates_.data();
   std::uint32_t m = 0;
-  for (int q = 0; q < 27; ++q) {
-    const std::uint32_t* members = cells_.members(cell[q]);
-    const std::uint32_t count = cells_.count(cell[q]);
-    for (std::uint32_t s = 0; s < count; ++s) {
-      const std::uint32_t j = members[s];
-      __builtin_prefetch(&body_[j]);
-      cand[m] = {j, cell_image[q]};
-      m += j != i;
+  if (cells_.per_side() >= 3) {
+    // Each cell once, i only in its own (the middle of the walk): every other cell's first four slots are
+    // copied whatever its count (a loop of fixed length, where a count of 0-3 made the exit a coin flip; the
+    // slots past the count hold stale indices, overwritten or never read), then any further members.
+    for (int q = 0; q < 27; ++q) {
+      const std::uint32_t* members = cells_.members(cell[q]);
+      const std::uint32_t count = cells_.count(cell[q]);
+      if (q == 13) {
+        for (std::uint32_t s = 0; s < count; ++s) {
+          cand[m] = {members[s], cell_image[q]};
+          m += members[s] != i;
+        }
+        continue;
+      }
+      for (std::uint32_t s = 0; s < 4; ++s) cand[m + s] = {members[s], cell_image[q]};
+      for (std::uint32_t s = 4; s < count; ++s) cand[m + s] = {members[s], cell_image[q]};
+      m += count;
+    }
+  } else {
+    for (int q = 0; q < 27; ++q) {  // a cell comes up under several images, i among them
+      const std::uint32_t* members = cells_.members(cell[q]);
+      for (std::uint32_t s = 0, count = cells_.count(cell[q]); s < count; ++s) {
+        cand[m] = {members[s], cell_image[q]};
+        m += members[s] != i;
+      }
     }
   }
+  for (std::uint32_t s = 0; s < m; ++s) __builtin_prefetch(&body_[cand[s].j]);
   const double sigma = 2.0 * (r0_ + growth_rate_ * t0);
   const double rate = 2.0 * growth_rate_;
   if (survivors_.size() < m + 3) survivors_.resize(m + 3);
@@ -194,8 +197,7 @@ bool Engine<Calendar>::face_before(std::uint32_t i, const double xi[3], double t
   const auto& ci = state_[i].coord;
   for (int k = 0; k < 3; ++k) {
     const double v = b.v[k];
-    const double dist = v > 0 ? double(ci[k] + 1) * w - xi[k] : xi[k] - double(ci[k]) * w;
-    if (dist <= std::abs(v) * tau * (1.0 + 1e-12)) return true;
+    if (distance_to_face_ahead(xi[k], v, ci[k], w) <= std::abs(v) * tau * (1.0 + 1e-12)) return true;
   }
   return false;
 }
@@ -208,9 +210,17 @@ void Engine<Calendar>::prefetch_for_prediction(std::uint32_t i) const {
 }
 
 template <class Calendar>
+void Engine<Calendar>::prefetch_bodies(const std::uint32_t* list, std::uint32_t count) const {
+  // The first eight unconditionally (a loop of fixed length, no mispredicted exit): a list line's entries past
+  // its count are stale neighbours or zeros, indices below n all the same (NeighbourLists keeps it so).
+  for (std::uint32_t s = 0; s < 8; ++s) __builtin_prefetch(&body_[list[s]]);
+  for (std::uint32_t s = 8; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
+}
+
+template <class Calendar>
 void Engine<Calendar>::prefetch_neighbours(std::uint32_t i) const {
   const std::uint32_t* list = lists_.members(i);
-  for (std::uint32_t s = 0, count = lists_.count(i); s < count; ++s) __builtin_prefetch(&body_[list[s]]);
+  prefetch_bodies(list, lists_.count(i));
 }
 
 template <class Calendar>
@@ -228,7 +238,7 @@ void Engine<Calendar>::predict_listed(std::uint32_t i) {
   const std::uint32_t* list = lists_.members(i);
   const std::uint32_t count = lists_.count(i);
   // The neighbours' lines are the latency of this loop: ask for all of them at once.
-  for (std::uint32_t s = 0; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
+  prefetch_bodies(list, count);
   if (survivors_.size() < count + 3) survivors_.resize(count + 3);
   std::uint32_t* kept = survivors_.data();
   const std::uint32_t n_kept = screen_list(body_.data(), list, count, xi, bi, sigma, rate, t0, kept, four_lanes_);
@@ -283,13 +293,28 @@ void Engine<Calendar>::rebuild_list(std::uint32_t i) {
   BoundingSphere& si = state_[i].sphere;
   for (int k = 0; k < 3; ++k) si.c[k] = body_[i].x[k];
   si.rho = radius() + skin();
-  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t cell, std::uint8_t) {
-    const std::uint32_t* members = cells_.members(cell);
-    for (std::uint32_t s = 0; s < cells_.count(cell); ++s) {
-      const std::uint32_t j = members[s];
-      if (j != i && spheres_overlap(si, state_[j].sphere)) lists_.link(i, j);
-    }
+  // Two passes, as in predict_cells: gather the 27 cells' members and ask for their state lines (the spheres
+  // are there), then test them in the order of the cell walk (the same links in the same order).
+  std::uint32_t cell[27];
+  int q = 0;
+  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t c, std::uint8_t) {
+    cell[q++] = c;
+    cells_.prefetch(c);
   });
+  if (candidates_.size() < 27 * std::size_t(cells_.capacity())) candidates_.resize(27 * std::size_t(cells_.capacity()));
+  CellCandidate* cand = candidates_.data();
+  std::uint32_t m = 0;
+  for (int q = 0; q < 27; ++q) {
+    const std::uint32_t* members = cells_.members(cell[q]);
+    for (std::uint32_t s = 0, count = cells_.count(cell[q]); s < count; ++s) {
+      const std::uint32_t j = members[s];
+      __builtin_prefetch(&state_[j]);
+      cand[m].j = j;
+      m += j != i;
+    }
+  }
+  for (std::uint32_t s = 0; s < m; ++s)
+    if (spheres_overlap(si, state_[cand[s].j].sphere)) lists_.link(i, cand[s].j);
   ++counters_.list_rebuilds;
 }
 
