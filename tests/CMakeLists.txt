@@ -33,6 +33,11 @@ add_test(NAME docs/check_docs_finds COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOU
          $<TARGET_FILE:granpack>)
 set_tests_properties(docs/check_docs docs/check_docs_finds PROPERTIES LABELS fast)
 
+# The statistics of the LS equivalence harness (tests/generate/ls_equivalence.py; no granpack runs).
+add_test(NAME generate/ls_equivalence_stats COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/generate/test_ls_equivalence.py)
+set_tests_properties(generate/ls_equivalence_stats PROPERTIES LABELS fast)
+
 # The SLURM profile against a private single-node SLURM on this machine (needs root; installs
 # environment/cluster-packages.txt; a clean clone, the smoke profile and a killed job: docs/cluster.md).
 add_test(NAME cluster/slurm_local COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_local.sh ${PROJECT_SOURCE_DIR})
