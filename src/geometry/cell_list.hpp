@@ -63,7 +63,7 @@ class CellList {
   void grow();
   int n_;
   double width_;
-  std::uint32_t capacity_ = 8;
+  std::uint32_t capacity_ = 8;  // only ever doubles: the LS engine copies 4 slots of a cell whatever its count
   HugePageVector<std::uint32_t> slots_;   // cell * capacity_ + k
   HugePageVector<std::uint32_t> count_;   // per cell
   HugePageVector<std::uint32_t> where_;   // per particle: its slot within its cell

@@ -65,3 +65,27 @@ TEST_CASE("test_generate_ls_neighbour_lists bounding spheres", "[generate][ls]")
   const double edge[3] = {0.33, 0.4, 0.5};
   CHECK(exit_delay(edge, v, 0.02, 0.0, s) == 0.0);
 }
+
+TEST_CASE("test_generate_ls_neighbour_lists entries past a count stay indices below n", "[generate][ls]") {
+  // The engine prefetches the first eight entries of a list whatever its count (engine_impl.hpp,
+  // prefetch_bodies): through links, unlinks, growth and renumbering, those words must name particles.
+  const std::uint32_t n = 30;
+  NeighbourLists l;
+  l.assign(n);
+  const auto check = [&] {
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t s = 0; s < 8; ++s) REQUIRE(l.members(i)[s] < n);
+  };
+  check();
+  for (std::uint32_t j = 1; j < n; ++j) l.link(0, j);  // 29 neighbours: every list's room grows
+  check();
+  l.unlink_all(0);
+  l.link(5, 6);
+  l.link(5, 7);
+  l.unlink_all(6);
+  check();
+  std::vector<std::uint32_t> order(n);
+  for (std::uint32_t k = 0; k < n; ++k) order[k] = (k * 7) % n;  // 7 is prime to 30: a permutation
+  l.renumber(order);
+  check();
+}

@@ -134,6 +134,8 @@ class Engine {
   void reorder_by_cell();
   void advance(std::uint32_t i);
   void predict(std::uint32_t i) { use_lists_ ? predict_listed(i) : predict_cells(i); }
+  // The 27 cells around i's (the walk's order, each with the image code of its members), their slots asked for.
+  void neighbour_cells(std::uint32_t i, std::uint32_t cell[27], std::uint8_t image[27]) const;
   void predict_cells(std::uint32_t i);
   // Memory-latency hiding (no effect on results): ask for the lines a prediction of i will read, or for the
   // bodies of i's listed neighbours, before they are needed. At N >= 1e5 the state does not fit in cache.

@@ -108,6 +108,16 @@ void Engine<Calendar>::steal(std::uint32_t i, std::uint32_t j, double t, std::ui
 }
 
 template <class Calendar>
+void Engine<Calendar>::neighbour_cells(std::uint32_t i, std::uint32_t cell[27], std::uint8_t image[27]) const {
+  int q = 0;
+  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t c, std::uint8_t code) {
+    cell[q] = c;
+    image[q++] = code;
+    cells_.prefetch(c);
+  });
+}
+
+template <class Calendar>
 void Engine<Calendar>::predict_cells(std::uint32_t i) {
   const Body& bi = body_[i];
   const double t0 = now_;
@@ -119,12 +129,7 @@ void Engine<Calendar>::predict_cells(std::uint32_t i) {
   // test them, in the order of the cell walk (same arithmetic, same result).
   std::uint32_t cell[27];
   std::uint8_t cell_image[27];
-  int q = 0;
-  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t c, std::uint8_t image) {
-    cell[q] = c;
-    cell_image[q++] = image;
-    cells_.prefetch(c);
-  });
+  neighbour_cells(i, cell, cell_image);
   const std::size_t room = 27 * std::size_t(cells_.capacity()) + 4;
   if (candidates_.size() < room) candidates_.resize(room);
   CellCandidate* cand = candidates_.data();
@@ -211,8 +216,8 @@ void Engine<Calendar>::prefetch_for_prediction(std::uint32_t i) const {
 
 template <class Calendar>
 void Engine<Calendar>::prefetch_bodies(const std::uint32_t* list, std::uint32_t count) const {
-  // The first eight unconditionally (a loop of fixed length, no mispredicted exit): a list line's entries past
-  // its count are stale neighbours or zeros, indices below n all the same (NeighbourLists keeps it so).
+  // The first eight unconditionally (a loop of fixed length, no mispredicted exit): a list's entries past its
+  // count are indices below n all the same (NeighbourLists keeps it so, tested).
   for (std::uint32_t s = 0; s < 8; ++s) __builtin_prefetch(&body_[list[s]]);
   for (std::uint32_t s = 8; s < count; ++s) __builtin_prefetch(&body_[list[s]]);
 }
@@ -296,11 +301,8 @@ void Engine<Calendar>::rebuild_list(std::uint32_t i) {
   // Two passes, as in predict_cells: gather the 27 cells' members and ask for their state lines (the spheres
   // are there), then test them in the order of the cell walk (the same links in the same order).
   std::uint32_t cell[27];
-  int q = 0;
-  cells_.for_each_neighbour_cell(state_[i].coord, [&](std::uint32_t c, std::uint8_t) {
-    cell[q++] = c;
-    cells_.prefetch(c);
-  });
+  std::uint8_t cell_image[27];
+  neighbour_cells(i, cell, cell_image);
   if (candidates_.size() < 27 * std::size_t(cells_.capacity())) candidates_.resize(27 * std::size_t(cells_.capacity()));
   CellCandidate* cand = candidates_.data();
   std::uint32_t m = 0;

@@ -88,7 +88,9 @@ class NeighbourLists {
 
  private:
   // Particle i's list: of(i)[0] = count, then the neighbours; stride_ words per particle, a multiple of one
-  // cache line (16 words), so a list of up to 15 neighbours is a single line.
+  // cache line (16 words), so a list of up to 15 neighbours is a single line. Every word past a count is a
+  // zero or a former neighbour, an index below n: the engine prefetches the first eight entries whatever the
+  // count, so keep it so (fresh lines are zeroed, removals leave the old last entry behind).
   struct alignas(64) Line {
     std::uint32_t word[16];
   };
