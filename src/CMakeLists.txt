@@ -23,7 +23,7 @@ set_target_properties(granpack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 # not: docs/decisions.md); -O3 changes no bit here (no -ffast-math, no FMA in the baseline instruction set).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/analyze/voronoi_cell.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analyze/voronoi_periodic_clip.cpp PROPERTIES COMPILE_OPTIONS "-O3")
-# The LS engine's instantiations and its protocol at -O3 as well: 3 % on the 10^4 jam, the same bytes
+# The LS engine's instantiations and its protocol at -O3 as well: faster, and the same bytes
 # (docs/decisions-ls.md).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/generate/ls/engine.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/generate/ls.cpp PROPERTIES COMPILE_OPTIONS "-O3")
